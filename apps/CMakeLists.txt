@@ -1,0 +1,5 @@
+file(GLOB app_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(stationkeep ${app_srcs})
+sk_all_modules(mods)
+target_link_libraries(stationkeep PRIVATE ${mods} CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(stationkeep PRIVATE SK_VERSION="${PROJECT_VERSION}")

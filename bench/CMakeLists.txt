@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+# One Google Benchmark program per file; results are recorded in docs/PERFORMANCE.md.
+file(GLOB bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+sk_all_modules(mods)
+foreach(src IN LISTS bench_srcs)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE ${mods} benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(bench_${name} PRIVATE SK_SHARED_DATA_DIR="${SK_SHARED_DATA_DIR}")
+endforeach()

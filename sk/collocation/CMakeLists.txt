@@ -1,0 +1,1 @@
+sk_module(collocation DEPS sk_geo)

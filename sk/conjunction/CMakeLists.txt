@@ -1,0 +1,1 @@
+sk_module(conjunction DEPS sk_maneuver)

@@ -1,0 +1,60 @@
+// Errors of stationkeep: every exception derives from sk::Error. An input error names the file,
+// the line and the key (DESIGN.md §5), so that a user can find and fix the offending entry.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace sk {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bad user input: a file, a string or a parameter that cannot be accepted.
+class InputError : public Error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& message)
+      : Error(format(file, line, key, message)),
+        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+  explicit InputError(const std::string& message) : Error(message), line_(0) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based, 0 when unknown
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string format(const std::string& file, int line, const std::string& key,
+                            const std::string& message) {
+    std::string s = file.empty() ? std::string("<input>") : file;
+    if (line > 0) s += ":" + std::to_string(line);
+    if (!key.empty()) s += ": key '" + key + "'";
+    return s + ": " + message;
+  }
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+// A computation produced a non-finite number or left its domain of validity.
+class NumericalError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Throws NumericalError when x is NaN or infinite; `what` names the quantity.
+inline double check_finite(double x, std::string_view what) {
+  if (!std::isfinite(x)) throw NumericalError("non-finite value in " + std::string(what));
+  return x;
+}
+
+template <class Matrix>
+const Matrix& check_finite_all(const Matrix& m, std::string_view what) {
+  if (!m.allFinite()) throw NumericalError("non-finite value in " + std::string(what));
+  return m;
+}
+
+}  // namespace sk

@@ -1,0 +1,1 @@
+sk_module(da DEPS sk_core)

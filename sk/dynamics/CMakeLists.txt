@@ -1,0 +1,1 @@
+sk_module(dynamics DEPS sk_env sk_da)

@@ -1,0 +1,1 @@
+sk_module(env DEPS sk_orbit ZLIB::ZLIB)

@@ -1,0 +1,1 @@
+sk_module(geo DEPS sk_maneuver sk_optim)

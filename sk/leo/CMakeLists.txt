@@ -1,0 +1,1 @@
+sk_module(leo DEPS sk_maneuver)

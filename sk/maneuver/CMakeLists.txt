@@ -1,0 +1,1 @@
+sk_module(maneuver DEPS sk_propagate)

@@ -1,0 +1,1 @@
+sk_module(optim DEPS sk_core PkgConfig::CLP)

@@ -1,0 +1,1 @@
+sk_module(orbit DEPS sk_core)

@@ -1,0 +1,1 @@
+sk_module(propagate DEPS sk_dynamics)

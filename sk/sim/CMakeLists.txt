@@ -1,0 +1,1 @@
+sk_module(sim DEPS sk_geo sk_collocation sk_leo sk_conjunction)
