@@ -1,0 +1,71 @@
+// Burns and manoeuvre plans: what a planner returns and the simulator executes. An impulsive Δv
+// (the conventional planner's output, seed-002 §4.1.2) becomes a finite burn at the thruster's one
+// qualified thrust level, centred on the impulse time (seed-002 §4.3.3); burns shorter than the
+// minimum on-time are dropped. The realisation error of the centred finite burn is eq. (4.56).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sk/core/epoch.hpp"
+#include "sk/core/types.hpp"
+#include "sk/maneuver/thruster_layout.hpp"
+
+namespace sk::maneuver {
+
+// One thruster firing at constant thrust along a direction fixed in RTN.
+struct Burn {
+  int thruster = 0;           // index into the ThrusterLayout
+  std::string thruster_name;  // copy of the layout's name, for output files
+  Epoch start;
+  double duration = 0.0;      // s
+  double thrust = 0.0;        // N
+  Vec3d direction_rtn = Vec3d::Zero();  // unit vector
+  double delta_v = 0.0;       // m/s, the velocity change the burn is meant to give (≥ 0)
+  std::string purpose;        // "NS", "EW", ... (free text for reports)
+
+  Epoch end() const { return start + duration; }
+  Epoch centre() const { return start + 0.5 * duration; }
+};
+
+// A velocity impulse as a planner computes it: size and instant, on one thruster.
+struct ImpulsiveBurn {
+  int thruster = 0;
+  Epoch epoch;         // instant of the impulse = centre of the finite burn
+  double delta_v = 0;  // m/s, ≥ 0 (direction is the thruster's)
+  std::string purpose;
+};
+
+struct ManeuverPlan {
+  std::vector<Burn> burns;  // sorted by start epoch
+  // Impulses that were not turned into burns because they were shorter than the minimum on-time.
+  std::vector<ImpulsiveBurn> dropped;
+};
+
+// Duration of a burn giving `delta_v` at constant `thrust` from initial mass `mass`.
+// Without mass depletion: m Δv / F. With it, the rocket equation at mass flow F/(Isp g0):
+// t = (m Isp g0 / F)(1 − exp(−Δv / (Isp g0))), shorter by a fraction ≈ Δv / (2 Isp g0).
+double burn_duration(double delta_v, double thrust, double mass, double isp, bool mass_depletion);
+
+// Propellant used by a burn of this duration (F t / (Isp g0)); independent of mass depletion.
+double propellant_mass(double duration, double thrust, double isp);
+
+// Turns one impulse into a finite burn centred on the impulse time. Returns nothing when the burn
+// would be shorter than the thruster's minimum on-time. Throws InputError for a negative or
+// non-finite Δv, an unknown thruster or a non-positive mass.
+std::optional<Burn> finite_burn_from_impulse(const ImpulsiveBurn& impulse,
+                                             const ThrusterLayout& layout, double mass,
+                                             bool mass_depletion);
+
+// Converts all impulses (mass is reduced burn by burn when mass_depletion is set) and sorts the
+// burns by start time. Throws sk::Error when two burns of the resulting plan overlap in time.
+ManeuverPlan finite_plan_from_impulses(const std::vector<ImpulsiveBurn>& impulses,
+                                       const ThrusterLayout& layout, double mass,
+                                       bool mass_depletion);
+
+// Relative loss of the sinusoidal (eccentricity, inclination) effect of a finite burn of arc
+// Δα = n Δt against the impulse at its centre, seed-002 eq. (4.56): (Δα − 2 sin(Δα/2)) / Δα.
+double finite_burn_realisation_error(double arc);
+
+}  // namespace sk::maneuver

@@ -1,0 +1,31 @@
+// Repeating operations schedule of a manoeuvre cycle: what each day is for (orbit determination,
+// north–south burn, east–west burn, nothing). The classic 14-day schedule of seed-002 Fig. 4.3 is
+// OD, NS, OD, EW, –, –, –, –, –, OD, EW, –, –, – ; the "6 out of 7" schedule fires on days 1–6.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sk::maneuver {
+
+enum class DayActivity { none, orbit_determination, north_south, east_west, any_burn };
+
+std::string_view to_string(DayActivity activity);  // "-", "OD", "NS", "EW", "BURN"
+// Accepts the strings of to_string (case-sensitive); throws InputError otherwise.
+DayActivity parse_day_activity(std::string_view text);
+
+struct OperationsSchedule {
+  std::vector<DayActivity> days;  // day 1 of the cycle first
+
+  int cycle_days() const { return static_cast<int>(days.size()); }
+  // Activity on day `day_index` counted from the start of the run (0-based), the schedule repeating.
+  DayActivity activity(long day_index) const;
+  // 0-based day indices within one cycle that carry the activity.
+  std::vector<int> days_with(DayActivity activity) const;
+};
+
+// seed-002 Fig. 4.3.
+OperationsSchedule fortnightly_schedule();
+
+}  // namespace sk::maneuver
