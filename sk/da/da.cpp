@@ -1,0 +1,689 @@
+// GCC 12 reports a false -Wrestrict inside std::string operator+ once sk::InputError::format is
+// inlined at -O3 (GCC bug 105329); the pragma keeps -Werror builds of this file clean.
+#pragma GCC diagnostic ignored "-Wrestrict"
+
+#include "sk/da/da.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "sk/core/error.hpp"
+
+namespace sk::da {
+namespace {
+
+using Series = std::vector<double>;  // univariate Taylor coefficients s_0..s_{N-1}
+
+const ContextPtr& common_context(const DA& a, const DA& b) {
+  if (a.context() && b.context() && a.context() != b.context())
+    throw Error("DA operands belong to different algebras (order " + std::to_string(a.order()) +
+                ", " + std::to_string(a.nvars()) + " vars vs order " + std::to_string(b.order()) +
+                ", " + std::to_string(b.nvars()) + " vars)");
+  return a.context() ? a.context() : b.context();
+}
+
+// r += a * b truncated at the order of the algebra. Work is restricted to pairs of monomials whose
+// degrees respect both operands' degree bounds and the truncation order; the inner loop runs over a
+// contiguous block of b's low-half monomials and scatters into r through the low-half addition table
+// (index(e_a + e_b) = base[hi_a + hi_b] + add_lo[lo_a][lo_b]). Zero coefficients of a are skipped.
+void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
+                     int bmin, int bmax, double* r) {
+  const int o = ctx.order();
+  const Context::Half& L = ctx.lo();
+  const Context::Half& H = ctx.hi();
+  if (amin + bmin > o) return;
+  for (int ha = 0; ha < H.count; ++ha) {
+    const int dha = H.degree[ha];
+    if (dha > amax) break;
+    const int la_deg_min = std::max(0, amin - dha);
+    const int la_deg_max = amax - dha;
+    const double* a_block = pa + ctx.block_base(ha);
+    const int* hi_sum = H.add.data() + H.add_offset[ha];
+    const int nhb = H.count_upto[std::min(o - dha, bmax)];
+    for (int hb = 0; hb < nhb; ++hb) {
+      const int dhb = H.degree[hb];
+      const int rem = o - dha - dhb;
+      const int la_top = std::min(rem, la_deg_max);
+      if (la_top < la_deg_min) continue;
+      const int lb_deg_min = std::max(0, bmin - dhb);
+      const int lb_cap = bmax - dhb;
+      const double* __restrict b_block = pb + ctx.block_base(hb);
+      double* __restrict r_block = r + ctx.block_base(hi_sum[hb]);
+      const int la_begin = la_deg_min > 0 ? L.count_upto[la_deg_min - 1] : 0;
+      const int la_end = L.count_upto[la_top];
+      for (int la = la_begin; la < la_end; ++la) {
+        const double c = a_block[la];
+        if (c == 0.0) continue;
+        const int lb_deg_max = std::min(rem - L.degree[la], lb_cap);
+        if (lb_deg_max < lb_deg_min) continue;
+        const int jb = lb_deg_min > 0 ? L.count_upto[lb_deg_min - 1] : 0;
+        const int je = L.count_upto[lb_deg_max];
+        const int* __restrict row = L.add.data() + L.add_offset[la];
+        for (int j = jb; j < je; ++j) r_block[row[j]] += c * b_block[j];
+      }
+    }
+  }
+}
+
+Series series_div(const Series& x, const Series& y) {
+  const std::size_t n = x.size();
+  Series q(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    double s = x[k];
+    for (std::size_t j = 1; j <= k; ++j) s -= y[j] * q[k - j];
+    q[k] = s / y[0];
+  }
+  return q;
+}
+
+// s^p by J.C.P. Miller's recurrence: k s0 w_k = sum_{j=1..k} ((p+1) j - k) s_j w_{k-j}; s0 > 0.
+Series series_pow(const Series& s, double p) {
+  const std::size_t n = s.size();
+  Series w(n, 0.0);
+  w[0] = std::pow(s[0], p);
+  for (std::size_t k = 1; k < n; ++k) {
+    double acc = 0.0;
+    for (std::size_t j = 1; j <= k; ++j) acc += ((p + 1.0) * double(j) - double(k)) * s[j] * w[k - j];
+    w[k] = acc / (double(k) * s[0]);
+  }
+  return w;
+}
+
+// Coefficients of f with f(a0) = value and f' = g (g given to one order less).
+Series antiderivative(const Series& g, double value) {
+  Series f(g.size() + 1, 0.0);
+  f[0] = value;
+  for (std::size_t k = 1; k < f.size(); ++k) f[k] = g[k - 1] / double(k);
+  return f;
+}
+
+// Quadratic q(t) = q0 + q1 t + q2 t^2 as a series of length n.
+Series quadratic(std::size_t n, double q0, double q1, double q2) {
+  Series s(n, 0.0);
+  s[0] = q0;
+  if (n > 1) s[1] = q1;
+  if (n > 2) s[2] = q2;
+  return s;
+}
+
+// Taylor coefficients of sin (is_sin) or cos at a0, or of sinh/cosh when hyperbolic.
+Series trig_series(int n, double a0, bool is_sin, bool hyperbolic) {
+  Series f(n);
+  const double s = hyperbolic ? std::sinh(a0) : std::sin(a0);
+  const double c = hyperbolic ? std::cosh(a0) : std::cos(a0);
+  double factorial = 1.0;
+  for (int k = 0; k < n; ++k) {
+    if (k > 0) factorial *= k;
+    const int phase = (k + (is_sin ? 0 : 1)) % 4;  // derivative cycle of sin: s, c, -s, -c
+    double d;
+    if (hyperbolic)
+      d = (phase % 2 == 0) ? s : c;
+    else
+      d = phase == 0 ? s : phase == 1 ? c : phase == 2 ? -s : -c;
+    f[k] = d / factorial;
+  }
+  return f;
+}
+
+[[noreturn]] void domain_error(const char* function, double a0) {
+  throw NumericalError(std::string("DA ") + function + ": argument " + std::to_string(a0) +
+                       " outside the domain of expansion");
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Construction and access
+
+DA::DA(const ContextPtr& context, double constant) {
+  if (!context) {
+    constant_ = constant;
+    return;
+  }
+  context_ = context;
+  coeffs_.assign(context->size(), 0.0);
+  coeffs_[0] = constant;
+}
+
+DA DA::zeros(const ContextPtr& context) { return DA(context, 0.0); }
+
+DA DA::variable(const ContextPtr& context, int i, double centre) {
+  if (!context) throw InputError("", 0, "context", "DA variable needs a context");
+  if (i < 0 || i >= context->nvars())
+    throw InputError("", 0, "variable",
+                     "DA variable index " + std::to_string(i) + " outside [0, " +
+                         std::to_string(context->nvars()) + ")");
+  DA x(context, centre);
+  std::vector<int> e(context->nvars(), 0);
+  e[i] = 1;
+  x.coeffs_[context->index_of(e)] = 1.0;
+  x.min_deg_ = centre == 0.0 ? 1 : 0;
+  x.max_deg_ = 1;
+  return x;
+}
+
+void DA::adopt_context(const ContextPtr& c) {
+  context_ = c;
+  coeffs_.assign(c->size(), 0.0);
+  coeffs_[0] = constant_;
+  constant_ = 0.0;
+  min_deg_ = max_deg_ = 0;
+}
+
+bool DA::is_constant_only() const {
+  if (!context_) return true;
+  for (std::size_t k = 1; k < coeffs_.size(); ++k)
+    if (coeffs_[k] != 0.0) return false;
+  return true;
+}
+
+double DA::coefficient(std::span<const int> exponents) const {
+  if (!context_) {
+    for (int e : exponents)
+      if (e != 0) return 0.0;
+    return constant_;
+  }
+  const int k = context_->index_of(exponents);
+  return k < 0 ? 0.0 : coeffs_[k];
+}
+
+void DA::set_coefficient(std::span<const int> exponents, double value) {
+  if (!context_) throw InputError("", 0, "context", "set_coefficient on a DA without context");
+  const int k = context_->index_of(exponents);
+  if (k < 0) throw InputError("", 0, "exponents", "monomial beyond the truncation order");
+  coeffs_[k] = value;
+  const int d = context_->degree(k);
+  min_deg_ = std::min(min_deg_, d);
+  max_deg_ = std::max(max_deg_, d);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Arithmetic
+
+DA& DA::operator+=(const DA& b) {
+  if (!b.context_) return *this += b.constant_;
+  const ContextPtr& c = common_context(*this, b);
+  if (!context_) adopt_context(c);
+  double* __restrict r = coeffs_.data();
+  const double* __restrict pb = b.coeffs_.data();
+  const std::size_t n = coeffs_.size();
+  for (std::size_t k = 0; k < n; ++k) r[k] += pb[k];
+  min_deg_ = std::min(min_deg_, b.min_deg_);
+  max_deg_ = std::max(max_deg_, b.max_deg_);
+  return *this;
+}
+
+DA& DA::operator-=(const DA& b) {
+  if (!b.context_) return *this -= b.constant_;
+  const ContextPtr& c = common_context(*this, b);
+  if (!context_) adopt_context(c);
+  double* __restrict r = coeffs_.data();
+  const double* __restrict pb = b.coeffs_.data();
+  const std::size_t n = coeffs_.size();
+  for (std::size_t k = 0; k < n; ++k) r[k] -= pb[k];
+  min_deg_ = std::min(min_deg_, b.min_deg_);
+  max_deg_ = std::max(max_deg_, b.max_deg_);
+  return *this;
+}
+
+DA& DA::operator*=(const DA& b) {
+  if (!b.context_) return *this *= b.constant_;
+  if (!context_) {
+    const double s = constant_;
+    *this = b;
+    return *this *= s;
+  }
+  *this = *this * b;
+  return *this;
+}
+
+DA& DA::operator/=(const DA& b) {
+  if (!b.context_) return *this /= b.constant_;
+  *this = *this * reciprocal(b);
+  return *this;
+}
+
+DA& DA::operator+=(double b) {
+  if (!context_) {
+    constant_ += b;
+  } else {
+    coeffs_[0] += b;
+    min_deg_ = 0;
+  }
+  return *this;
+}
+
+DA& DA::operator-=(double b) { return *this += -b; }
+
+DA& DA::operator*=(double b) {
+  if (!context_) {
+    constant_ *= b;
+    return *this;
+  }
+  for (double& x : coeffs_) x *= b;
+  return *this;
+}
+
+DA& DA::operator/=(double b) {
+  if (!context_) {
+    constant_ /= b;
+    return *this;
+  }
+  for (double& x : coeffs_) x /= b;
+  return *this;
+}
+
+DA operator*(const DA& a, const DA& b) {
+  if (!a.context_) return b * a.constant_;
+  if (!b.context_) return a * b.constant_;
+  const ContextPtr& ctx = common_context(a, b);
+  DA r = DA::zeros(ctx);
+  const int o = ctx->order();
+  // The operand of lower degree drives the outer loops: a linear factor then costs one pass over
+  // the other operand instead of many short inner loops.
+  const DA& outer = a.max_deg_ <= b.max_deg_ ? a : b;
+  const DA& inner = a.max_deg_ <= b.max_deg_ ? b : a;
+  multiply_kernel(*ctx, outer.coeffs_.data(), outer.min_deg_, outer.max_deg_, inner.coeffs_.data(),
+                  inner.min_deg_, inner.max_deg_, r.coeffs_.data());
+  const int lo = a.min_deg_ + b.min_deg_;
+  if (lo > o)
+    r.set_degree_bounds(0, 0);
+  else
+    r.set_degree_bounds(lo, std::min(o, a.max_deg_ + b.max_deg_));
+  return r;
+}
+
+DA operator+(const DA& a) { return a; }
+DA operator-(DA a) { return a *= -1.0; }
+DA operator+(DA a, const DA& b) { return a += b; }
+DA operator-(DA a, const DA& b) { return a -= b; }
+DA operator/(const DA& a, const DA& b) {
+  if (!b.context()) return a / b.cons();
+  return a * reciprocal(b);
+}
+DA operator+(DA a, double b) { return a += b; }
+DA operator-(DA a, double b) { return a -= b; }
+DA operator*(DA a, double b) { return a *= b; }
+DA operator/(DA a, double b) { return a /= b; }
+DA operator+(double a, DA b) { return b += a; }
+DA operator-(double a, DA b) {
+  b *= -1.0;
+  return b += a;
+}
+DA operator*(double a, DA b) { return b *= a; }
+DA operator/(double a, const DA& b) { return reciprocal(b) * a; }
+
+// ---------------------------------------------------------------------------------------------
+// Elementary functions
+
+DA compose_univariate(const DA& a, std::span<const double> f) {
+  if (!a.context()) return DA(f[0]);
+  const int o = a.order();
+  if (int(f.size()) != o + 1) throw Error("compose_univariate: need order + 1 Taylor coefficients");
+  DA d = a;
+  d.mutable_coefficients()[0] = 0.0;
+  d.set_degree_bounds(std::max(1, a.min_degree()), a.max_degree());
+  if (d.max_degree() < 1) return DA(a.context(), f[0]);
+  // Horner: r = f_o; r = r d + f_k for k = o-1 .. 0.
+  DA r = d * f[o];
+  r += f[o - 1];
+  for (int k = o - 2; k >= 0; --k) {
+    r = r * d;
+    r += f[k];
+  }
+  return r;
+}
+
+DA reciprocal(const DA& a) {
+  const double a0 = a.cons();
+  if (!a.context()) return DA(1.0 / a0);
+  if (a0 == 0.0) domain_error("reciprocal", a0);
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = 1.0 / a0;
+  for (int k = 1; k <= o; ++k) f[k] = -f[k - 1] / a0;
+  return compose_univariate(a, f);
+}
+
+DA square(const DA& a) { return a * a; }
+
+DA pow(const DA& a, int n) {
+  if (n == 0) return DA(a.context(), 1.0);
+  if (n < 0) return reciprocal(pow(a, -n));
+  DA result;
+  bool have = false;
+  DA base = a;
+  for (unsigned m = unsigned(n);;) {
+    if (m & 1u) {
+      result = have ? result * base : base;
+      have = true;
+    }
+    m >>= 1u;
+    if (m == 0) break;
+    base = base * base;
+  }
+  return result;
+}
+
+DA pow(const DA& a, double p) {
+  if (p == std::floor(p) && std::abs(p) <= 1024.0) return pow(a, int(p));
+  const double a0 = a.cons();
+  if (!a.context()) {
+    if (a0 < 0.0) domain_error("pow", a0);
+    return DA(std::pow(a0, p));
+  }
+  if (a0 <= 0.0) domain_error("pow", a0);
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = std::pow(a0, p);
+  for (int k = 1; k <= o; ++k) f[k] = f[k - 1] * (p - k + 1) / (k * a0);
+  return compose_univariate(a, f);
+}
+
+DA pow(const DA& a, const DA& p) {
+  if (!p.context()) return pow(a, p.cons());
+  return exp(p * log(a));
+}
+
+DA pow(double a, const DA& p) {
+  if (a <= 0.0) domain_error("pow", a);
+  return exp(p * std::log(a));
+}
+
+DA sqrt(const DA& a) {
+  const double a0 = a.cons();
+  if (a0 < 0.0 || (a0 == 0.0 && !a.is_constant_only())) domain_error("sqrt", a0);
+  if (!a.context() || a0 == 0.0) return DA(a.context(), std::sqrt(a0));
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = std::sqrt(a0);
+  for (int k = 1; k <= o; ++k) f[k] = f[k - 1] * (0.5 - k + 1) / (k * a0);
+  return compose_univariate(a, f);
+}
+
+DA cbrt(const DA& a) {
+  const double a0 = a.cons();
+  if (a0 == 0.0 && !a.is_constant_only()) domain_error("cbrt", a0);
+  if (!a.context() || a0 == 0.0) return DA(a.context(), std::cbrt(a0));
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = std::cbrt(a0);
+  for (int k = 1; k <= o; ++k) f[k] = f[k - 1] * (1.0 / 3.0 - k + 1) / (k * a0);
+  return compose_univariate(a, f);
+}
+
+DA exp(const DA& a) {
+  const double a0 = a.cons();
+  if (!a.context()) return DA(std::exp(a0));
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = std::exp(a0);
+  for (int k = 1; k <= o; ++k) f[k] = f[k - 1] / k;
+  return compose_univariate(a, f);
+}
+
+DA log(const DA& a) {
+  const double a0 = a.cons();
+  if (a0 <= 0.0) domain_error("log", a0);
+  if (!a.context()) return DA(std::log(a0));
+  const int o = a.order();
+  Series f(o + 1);
+  f[0] = std::log(a0);
+  double inv_power = 1.0;
+  for (int k = 1; k <= o; ++k) {
+    inv_power /= a0;
+    f[k] = ((k % 2 == 1) ? 1.0 : -1.0) * inv_power / k;
+  }
+  return compose_univariate(a, f);
+}
+
+DA log10(const DA& a) { return log(a) / std::numbers::ln10; }
+
+DA sin(const DA& a) {
+  if (!a.context()) return DA(std::sin(a.cons()));
+  return compose_univariate(a, trig_series(a.order() + 1, a.cons(), true, false));
+}
+
+DA cos(const DA& a) {
+  if (!a.context()) return DA(std::cos(a.cons()));
+  return compose_univariate(a, trig_series(a.order() + 1, a.cons(), false, false));
+}
+
+DA tan(const DA& a) {
+  const double a0 = a.cons();
+  if (std::cos(a0) == 0.0) domain_error("tan", a0);
+  if (!a.context()) return DA(std::tan(a0));
+  const int n = a.order() + 1;
+  Series f = series_div(trig_series(n, a0, true, false), trig_series(n, a0, false, false));
+  f[0] = std::tan(a0);
+  return compose_univariate(a, f);
+}
+
+DA sinh(const DA& a) {
+  if (!a.context()) return DA(std::sinh(a.cons()));
+  return compose_univariate(a, trig_series(a.order() + 1, a.cons(), true, true));
+}
+
+DA cosh(const DA& a) {
+  if (!a.context()) return DA(std::cosh(a.cons()));
+  return compose_univariate(a, trig_series(a.order() + 1, a.cons(), false, true));
+}
+
+DA tanh(const DA& a) {
+  const double a0 = a.cons();
+  if (!a.context()) return DA(std::tanh(a0));
+  const int n = a.order() + 1;
+  Series f = series_div(trig_series(n, a0, true, true), trig_series(n, a0, false, true));
+  f[0] = std::tanh(a0);
+  return compose_univariate(a, f);
+}
+
+DA asin(const DA& a) {
+  const double a0 = a.cons();
+  if (!(std::abs(a0) < 1.0) && !(std::abs(a0) == 1.0 && a.is_constant_only()))
+    domain_error("asin", a0);
+  if (!a.context() || a.is_constant_only()) return DA(a.context(), std::asin(a0));
+  // asin' = (1 - x^2)^(-1/2), expanded about a0 in t = x - a0.
+  const std::size_t n = a.order();
+  const Series g = series_pow(quadratic(n, 1.0 - a0 * a0, -2.0 * a0, -1.0), -0.5);
+  return compose_univariate(a, antiderivative(g, std::asin(a0)));
+}
+
+DA acos(const DA& a) {
+  const double a0 = a.cons();
+  if (!(std::abs(a0) < 1.0) && !(std::abs(a0) == 1.0 && a.is_constant_only()))
+    domain_error("acos", a0);
+  if (!a.context() || a.is_constant_only()) return DA(a.context(), std::acos(a0));
+  const std::size_t n = a.order();
+  Series g = series_pow(quadratic(n, 1.0 - a0 * a0, -2.0 * a0, -1.0), -0.5);
+  for (double& x : g) x = -x;
+  return compose_univariate(a, antiderivative(g, std::acos(a0)));
+}
+
+DA atan(const DA& a) {
+  const double a0 = a.cons();
+  if (!a.context()) return DA(std::atan(a0));
+  const std::size_t n = a.order();
+  const Series g = series_div(quadratic(n, 1.0, 0.0, 0.0), quadratic(n, 1.0 + a0 * a0, 2.0 * a0, 1.0));
+  return compose_univariate(a, antiderivative(g, std::atan(a0)));
+}
+
+DA atan2(const DA& y, const DA& x) {
+  const double y0 = y.cons(), x0 = x.cons();
+  if (!y.context() && !x.context()) return DA(std::atan2(y0, x0));
+  if (y0 == 0.0 && x0 == 0.0) throw NumericalError("DA atan2: both arguments have zero constant part");
+  // atan2 differs from atan(y/x) (or from -atan(x/y)) by a constant only; the better-conditioned
+  // quotient gives the non-constant part and std::atan2 the quadrant.
+  DA r = std::abs(x0) >= std::abs(y0) ? atan(y / x) : -atan(x / y);
+  r += std::atan2(y0, x0) - r.cons();
+  return r;
+}
+
+DA asinh(const DA& a) {
+  const double a0 = a.cons();
+  if (!a.context()) return DA(std::asinh(a0));
+  const std::size_t n = a.order();
+  const Series g = series_pow(quadratic(n, 1.0 + a0 * a0, 2.0 * a0, 1.0), -0.5);
+  return compose_univariate(a, antiderivative(g, std::asinh(a0)));
+}
+
+DA acosh(const DA& a) {
+  const double a0 = a.cons();
+  if (!(a0 > 1.0) && !(a0 == 1.0 && a.is_constant_only())) domain_error("acosh", a0);
+  if (!a.context() || a.is_constant_only()) return DA(a.context(), std::acosh(a0));
+  const std::size_t n = a.order();
+  const Series g = series_pow(quadratic(n, a0 * a0 - 1.0, 2.0 * a0, 1.0), -0.5);
+  return compose_univariate(a, antiderivative(g, std::acosh(a0)));
+}
+
+DA atanh(const DA& a) {
+  const double a0 = a.cons();
+  if (!(std::abs(a0) < 1.0)) domain_error("atanh", a0);
+  if (!a.context()) return DA(std::atanh(a0));
+  const std::size_t n = a.order();
+  const Series g = series_div(quadratic(n, 1.0, 0.0, 0.0), quadratic(n, 1.0 - a0 * a0, -2.0 * a0, -1.0));
+  return compose_univariate(a, antiderivative(g, std::atanh(a0)));
+}
+
+DA abs(const DA& a) {
+  const double a0 = a.cons();
+  if (a0 > 0.0) return a;
+  if (a0 < 0.0) return -a;
+  if (!a.is_constant_only()) domain_error("abs", a0);
+  return DA(a.context(), 0.0);
+}
+
+DA fabs(const DA& a) { return abs(a); }
+
+DA hypot(const DA& a, const DA& b) { return sqrt(a * a + b * b); }
+
+bool isfinite(const DA& a) {
+  if (!a.context()) return std::isfinite(a.cons());
+  for (double c : a.coefficients())
+    if (!std::isfinite(c)) return false;
+  return true;
+}
+
+bool isnan(const DA& a) {
+  if (!a.context()) return std::isnan(a.cons());
+  for (double c : a.coefficients())
+    if (std::isnan(c)) return true;
+  return false;
+}
+
+bool isinf(const DA& a) {
+  if (!a.context()) return std::isinf(a.cons());
+  for (double c : a.coefficients())
+    if (std::isinf(c)) return true;
+  return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Structure
+
+DA truncate(const DA& a, int max_degree) {
+  if (!a.context()) return a;
+  DA r = a;
+  const Context& ctx = *a.context();
+  std::span<double> c = r.mutable_coefficients();
+  for (int k = 0; k < ctx.size(); ++k)
+    if (ctx.degree(k) > max_degree) c[k] = 0.0;
+  const int top = std::max(0, std::min(a.max_degree(), max_degree));
+  r.set_degree_bounds(std::min(a.min_degree(), top), top);
+  return r;
+}
+
+DA deriv(const DA& a, int variable) {
+  if (!a.context()) return DA(0.0);
+  const Context& ctx = *a.context();
+  if (variable < 0 || variable >= ctx.nvars())
+    throw InputError("", 0, "variable", "DA derivative variable out of range");
+  DA r = DA::zeros(a.context());
+  std::span<double> rc = r.mutable_coefficients();
+  std::span<const double> ac = a.coefficients();
+  std::vector<int> e(ctx.nvars());
+  for (int k = 0; k < ctx.size(); ++k) {
+    const int ev = ctx.exponent(k, variable);
+    if (ev == 0 || ac[k] == 0.0) continue;
+    for (int v = 0; v < ctx.nvars(); ++v) e[v] = ctx.exponent(k, v);
+    --e[variable];
+    rc[ctx.index_of(e)] += ev * ac[k];
+  }
+  r.set_degree_bounds(std::max(0, a.min_degree() - 1), std::max(0, a.max_degree() - 1));
+  return r;
+}
+
+DA integ(const DA& a, int variable) {
+  const ContextPtr& cp = a.context();
+  if (!cp) throw InputError("", 0, "context", "integ of a DA without context (variable unknown)");
+  const Context& ctx = *cp;
+  if (variable < 0 || variable >= ctx.nvars())
+    throw InputError("", 0, "variable", "DA antiderivative variable out of range");
+  DA r = DA::zeros(cp);
+  std::span<double> rc = r.mutable_coefficients();
+  std::span<const double> ac = a.coefficients();
+  std::vector<int> e(ctx.nvars());
+  for (int k = 0; k < ctx.size(); ++k) {
+    if (ac[k] == 0.0 || ctx.degree(k) == ctx.order()) continue;
+    for (int v = 0; v < ctx.nvars(); ++v) e[v] = ctx.exponent(k, v);
+    ++e[variable];
+    rc[ctx.index_of(e)] += ac[k] / e[variable];
+  }
+  r.set_degree_bounds(std::min(ctx.order(), a.min_degree() + 1),
+                      std::min(ctx.order(), a.max_degree() + 1));
+  return r;
+}
+
+double norm_max(const DA& a) {
+  if (!a.context()) return std::abs(a.cons());
+  double m = 0.0;
+  for (double c : a.coefficients()) m = std::max(m, std::abs(c));
+  return m;
+}
+
+double norm_sum(const DA& a) {
+  if (!a.context()) return std::abs(a.cons());
+  double s = 0.0;
+  for (double c : a.coefficients()) s += std::abs(c);
+  return s;
+}
+
+std::vector<double> norm_by_degree(const DA& a) {
+  if (!a.context()) return {std::abs(a.cons())};
+  const Context& ctx = *a.context();
+  std::vector<double> m(ctx.order() + 1, 0.0);
+  for (int k = 0; k < ctx.size(); ++k)
+    m[ctx.degree(k)] = std::max(m[ctx.degree(k)], std::abs(a.coefficients()[k]));
+  return m;
+}
+
+std::string to_string(const DA& a) {
+  std::ostringstream os;
+  char line[64];
+  if (!a.context()) {
+    std::snprintf(line, sizeof line, "%.16e", a.cons());
+    os << "DA constant " << line << "\n";
+    return os.str();
+  }
+  const Context& ctx = *a.context();
+  os << "     I  COEFFICIENT              ORDER EXPONENTS\n";
+  int printed = 0;
+  for (int k : ctx.by_degree()) {
+    const double c = a.coefficients()[k];
+    if (c == 0.0) continue;
+    std::snprintf(line, sizeof line, "%6d  %24.16e %4d  ", ++printed, c, ctx.degree(k));
+    os << line;
+    for (int v = 0; v < ctx.nvars(); ++v) os << (v ? " " : "") << ctx.exponent(k, v);
+    os << "\n";
+  }
+  if (printed == 0) os << "     ALL COEFFICIENTS ZERO\n";
+  os << "------------------------------------------------\n";
+  return os.str();
+}
+
+std::ostream& operator<<(std::ostream& os, const DA& a) { return os << to_string(a); }
+
+}  // namespace sk::da
