@@ -352,7 +352,10 @@ DA square(const DA& a) { return a * a; }
 
 DA pow(const DA& a, int n) {
   if (n == 0) return DA(a.context(), 1.0);
-  if (n < 0) return reciprocal(pow(a, -n));
+  // Negative powers: the reciprocal first, then products. Its expansion about a0 has coefficients of
+  // one sign pattern, so the products add without cancellation (1/a^n by a series of a^n would
+  // cancel large alternating terms and lose digits at high order).
+  if (n < 0) return pow(reciprocal(a), -n);
   DA result;
   bool have = false;
   DA base = a;
