@@ -1,0 +1,190 @@
+#include "sk/conjunction/assess.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sk/conjunction/probability2d.hpp"
+#include "sk/conjunction/two_body.hpp"
+#include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
+
+namespace sk::conjunction {
+namespace {
+
+bool earth_fixed(const std::string& frame) {
+  return frame.rfind("ITRF", 0) == 0 || frame == "ECEF" || frame == "ECF";
+}
+
+ObjectState object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings) {
+  const CdmObject& o = cdm.objects[n];
+  const std::string who = n == 0 ? "OBJECT1" : "OBJECT2";
+  if (!o.state_km.allFinite()) throw InputError(cdm.source, o.line, "X", who + " state vector contains NaN");
+  const Eigen::Matrix<double, 6, 6> c = o.covariance_rtn.topLeftCorner<6, 6>();
+  if (!c.topLeftCorner<3, 3>().allFinite()) {
+    throw InputError(cdm.source, o.line, "CR_R", who + " position covariance contains NaN");
+  }
+  ObjectState s;
+  s.state = o.state_km * 1e3;
+  if (earth_fixed(o.ref_frame())) {
+    const Vec3d omega(0.0, 0.0, constants::earth_rotation_rate);
+    s.state.tail<3>() += omega.cross(s.state.head<3>());
+  }
+  // A NaN velocity block (allowed by the reader) is treated as unknown: zero velocity uncertainty.
+  Mat6d c6 = c;
+  if (!c6.allFinite()) {
+    c6.bottomRows<3>().setZero();
+    c6.rightCols<3>().setZero();
+  }
+  // Real 6×6 CDM covariances are often slightly indefinite; the Monte Carlo needs a square root.
+  const RepairedCovariance rc = repair_covariance(c6, 1e-12);
+  if (rc.repaired) {
+    warnings.push_back(fmt::format("{} 6x6 covariance not positive definite (smallest eigenvalue "
+                                   "{:.3g}); eigenvalues clipped",
+                                   who, rc.smallest_eigenvalue));
+  }
+  s.covariance = covariance_rtn_to_inertial(Mat6d(rc.matrix), s.state.head<3>(), s.state.tail<3>());
+  return s;
+}
+
+}  // namespace
+
+ShortTermCheck short_term_check(const ObjectState& primary, const ObjectState& secondary,
+                                const Encounter2D& encounter) {
+  ShortTermCheck out;
+  const Vec3d dr0 = primary.state.head<3>() - secondary.state.head<3>();
+  const Vec3d dv0 = primary.state.tail<3>() - secondary.state.tail<3>();
+  const double speed = dv0.norm();
+  const Vec3d u = dv0 / speed;
+  const Mat3d c = primary.covariance.topLeftCorner<3, 3>() + secondary.covariance.topLeftCorner<3, 3>();
+  const double sigma_along = std::sqrt(std::max(0.0, u.dot(c * u)));
+  const double half = (5.0 * sigma_along + encounter.hard_body_radius) / speed;
+  out.encounter_duration_s = 2.0 * half;
+  const double one_sigma_crossing = (sigma_along + encounter.hard_body_radius) / speed;
+  Eigen::SelfAdjointEigenSolver<Mat2d> eig(encounter.covariance);
+  out.smallest_scale_m = std::min(encounter.hard_body_radius, std::sqrt(std::max(0.0, eig.eigenvalues()(0))));
+  // Departure of the two-body relative motion from the straight line, sampled over the encounter.
+  for (int i = -8; i <= 8; ++i) {
+    const double t = half * i / 8.0;
+    const Vec6d p = propagate_two_body(primary.state, t);
+    const Vec6d s = propagate_two_body(secondary.state, t);
+    const Vec3d dr = p.head<3>() - s.head<3>();
+    out.path_curvature_m = std::max(out.path_curvature_m, (dr - (dr0 + dv0 * t)).norm());
+  }
+  // Velocity uncertainty moves the miss vector in the encounter plane by σ_v·t; measured over the
+  // 1σ crossing time, the time over which most of the probability is collected.
+  const Mat3d cv = primary.covariance.bottomRightCorner<3, 3>() + secondary.covariance.bottomRightCorner<3, 3>();
+  const EncounterFrame frame = encounter_frame(primary.state.head<3>(), primary.state.tail<3>(),
+                                               secondary.state.tail<3>());
+  const Mat2d cv_plane = frame.projection() * cv * frame.projection().transpose();
+  Eigen::SelfAdjointEigenSolver<Mat2d> evp(cv_plane);
+  out.velocity_spread_m = std::sqrt(std::max(0.0, evp.eigenvalues()(1))) * one_sigma_crossing;
+  // [D] project choice: the 2D result is not trusted when either effect reaches 10 % of the
+  // smallest length of the problem (HBR or encounter-plane σ).
+  out.holds = out.path_curvature_m <= 0.1 * out.smallest_scale_m &&
+              out.velocity_spread_m <= 0.1 * out.smallest_scale_m;
+  return out;
+}
+
+Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
+  Assessment a;
+  a.source = cdm.source;
+  a.tca = cdm.tca_text();
+  a.primary = cdm.objects[0].name();
+  a.secondary = cdm.objects[1].name();
+  a.cdm_pc = cdm.collision_probability;
+  a.cdm_pc_method = cdm.collision_probability_method();
+  if (cdm.objects[0].ref_frame() != cdm.objects[1].ref_frame()) {
+    throw InputError(cdm.source, cdm.objects[1].line, "REF_FRAME", "the two objects use different frames");
+  }
+  if (options.hard_body_radius_m) {
+    a.hard_body_radius_m = *options.hard_body_radius_m;
+    a.hard_body_radius_source = "command line";
+  } else if (cdm.hard_body_radius_m) {
+    a.hard_body_radius_m = *cdm.hard_body_radius_m;
+    a.hard_body_radius_source = "COMMENT HBR";
+  } else if (cdm.objects[0].area_pc_m2() && cdm.objects[1].area_pc_m2()) {
+    // Each object a sphere of the same cross-section as AREA_PC.
+    a.hard_body_radius_m = std::sqrt(*cdm.objects[0].area_pc_m2() / constants::pi) +
+                           std::sqrt(*cdm.objects[1].area_pc_m2() / constants::pi);
+    a.hard_body_radius_source = "AREA_PC of both objects";
+  } else {
+    throw InputError(cdm.source, 0, "HBR",
+                     "no hard-body radius: give --hbr, a 'COMMENT HBR = <m>' or AREA_PC for both objects");
+  }
+  if (!(a.hard_body_radius_m > 0.0) || !std::isfinite(a.hard_body_radius_m)) {
+    throw InputError(cdm.source, 0, "HBR", "hard-body radius must be positive");
+  }
+  const ObjectState p = object_state(cdm, 0, a.warnings);
+  const ObjectState s = object_state(cdm, 1, a.warnings);
+  if (earth_fixed(cdm.objects[0].ref_frame())) {
+    a.warnings.push_back("states in " + cdm.objects[0].ref_frame() +
+                         ": velocities made inertial by adding omega x r; RTN axes built from the "
+                         "inertial state");
+  }
+  ConjunctionGeometry g;
+  g.r_primary = p.state.head<3>();
+  g.v_primary = p.state.tail<3>();
+  g.r_secondary = s.state.head<3>();
+  g.v_secondary = s.state.tail<3>();
+  g.covariance_primary_rtn = cdm.objects[0].covariance_rtn.topLeftCorner<3, 3>();
+  g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
+  g.hard_body_radius = a.hard_body_radius_m;
+  const ProjectedEncounter pe = project_encounter(g);
+  for (const auto& w : pe.warnings) a.warnings.push_back(w);
+  a.miss_distance_m = pe.miss_distance;
+  a.relative_speed_mps = pe.relative_speed;
+  a.mahalanobis_sq = mahalanobis_sq(pe.encounter);
+  if (std::isfinite(cdm.miss_distance_m) &&
+      std::abs(cdm.miss_distance_m - a.miss_distance_m) > std::max(1.0, 0.01 * cdm.miss_distance_m)) {
+    a.warnings.push_back(fmt::format("MISS_DISTANCE {} m differs from the states' {:.1f} m",
+                                     cdm.miss_distance_m, a.miss_distance_m));
+  }
+
+  a.short_term = short_term_check(p, s, pe.encounter);
+  if (!a.short_term.holds) {
+    a.warnings.push_back(fmt::format(
+        "short-term encounter assumptions fail (curvature {:.3g} m, velocity spread {:.3g} m over "
+        "{:.3g} s, against {:.3g} m): do not trust the 2D probabilities; use montecarlo",
+        a.short_term.path_curvature_m, a.short_term.velocity_spread_m,
+        a.short_term.encounter_duration_s, a.short_term.smallest_scale_m));
+  }
+  const PrincipalEncounter pa = principal_axes(pe.encounter);
+  for (const std::string& m : options.methods) {
+    if (m == "foster") {
+      a.pc["foster"] = pc_foster(pe.encounter);
+    } else if (m == "chan") {
+      a.pc["chan"] = pc_chan(pe.encounter, options.chan_terms);
+      if (pa.sigma_y > 10.0 * pa.sigma_x) {
+        a.warnings.push_back("chan: covariance aspect ratio above 10, the equal-area circle is a poor approximation");
+      }
+    } else if (m == "alfano") {
+      a.pc["alfano"] = pc_alfano_2005(pe.encounter);
+    } else if (m == "patera") {
+      a.pc["patera"] = pc_patera(pe.encounter);
+    } else if (m == "alfriend") {
+      a.pc["alfriend"] = pc_alfriend_approx(pe.encounter);
+    } else if (m == "max") {
+      a.pc["max"] = pc_max_alfriend(pe.encounter);
+      if (a.hard_body_radius_m > 0.1 * pa.sigma_x) {
+        a.warnings.push_back("max: Alfriend's Eq. 21 assumes HBR much smaller than the covariance; see max_scaled");
+      }
+    } else if (m == "max_scaled") {
+      a.pc["max_scaled"] = pc_max_over_scaling(pe.encounter).pc;
+    } else if (m == "montecarlo") {
+      MonteCarloOptions mo;
+      mo.samples = options.monte_carlo_samples;
+      mo.seed = options.monte_carlo_seed;
+      const MonteCarloResult r = pc_monte_carlo(p, s, a.hard_body_radius_m, mo);
+      a.pc["montecarlo"] = r.pc;
+      a.monte_carlo = r;
+    } else {
+      throw InputError("unknown method '" + m +
+                       "' (foster, chan, alfano, patera, alfriend, max, max_scaled, montecarlo)");
+    }
+  }
+  return a;
+}
+
+}  // namespace sk::conjunction

@@ -1,0 +1,61 @@
+// Assessment of one conjunction from a CDM: encounter geometry, squared Mahalanobis distance,
+// probability by each requested method, and warnings where a method's assumptions fail (the
+// short-term usage check: straight-line relative motion and negligible velocity uncertainty over
+// the encounter, Akella & Alfriend 2000 / seed-003 §2.2).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sk/conjunction/cdm.hpp"
+#include "sk/conjunction/encounter.hpp"
+#include "sk/conjunction/monte_carlo.hpp"
+
+namespace sk::conjunction {
+
+struct AssessmentOptions {
+  std::vector<std::string> methods = {"foster", "chan", "alfano", "max"};  // also patera, alfriend, max_scaled, montecarlo
+  int chan_terms = 4;  // seed-003's truncation
+  std::optional<double> hard_body_radius_m;  // overrides the message
+  std::size_t monte_carlo_samples = 100000;
+  std::uint64_t monte_carlo_seed = 20061992;
+};
+
+struct ShortTermCheck {
+  double encounter_duration_s = 0.0;   // time to cross ±5σ of the combined covariance along v_rel
+  double path_curvature_m = 0.0;       // largest two-body departure from the straight line in it
+  double velocity_spread_m = 0.0;      // 1σ position growth from velocity uncertainty over it
+  double smallest_scale_m = 0.0;       // min(HBR, σ_minor of the encounter plane)
+  bool holds = true;
+};
+
+struct Assessment {
+  std::string source;
+  std::string tca;
+  std::string primary, secondary;
+  double miss_distance_m = 0.0;
+  double relative_speed_mps = 0.0;
+  double mahalanobis_sq = 0.0;
+  double hard_body_radius_m = 0.0;
+  std::string hard_body_radius_source;
+  std::optional<double> cdm_pc;
+  std::string cdm_pc_method;
+  std::map<std::string, double> pc;
+  std::optional<MonteCarloResult> monte_carlo;
+  ShortTermCheck short_term;
+  std::vector<std::string> warnings;
+};
+
+// The message's states are in its REF_FRAME; an Earth-fixed frame (ITRF…) is turned into the
+// inertial frame momentarily aligned with it by adding ω⊕×r to the velocities (a common rotation
+// leaves every probability unchanged). Throws InputError for unusable messages (NaN state or
+// covariance, no hard-body radius, different frames).
+Assessment assess(const Cdm& cdm, const AssessmentOptions& options = {});
+
+ShortTermCheck short_term_check(const ObjectState& primary, const ObjectState& secondary,
+                                const Encounter2D& encounter);
+
+}  // namespace sk::conjunction
