@@ -1,8 +1,10 @@
 #include <erfa.h>
 #include <erfam.h>
 
+#include <cmath>
 #include <string>
 
+#include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/orbit/errors.hpp"
 #include "sk/orbit/spherical.hpp"
@@ -24,11 +26,13 @@ Vec3d geodetic_to_ecef(const Geodetic& g) {
   check_finite(g.lon, "geodetic longitude");
   check_finite(g.lat, "geodetic latitude");
   check_finite(g.height, "geodetic height");
+  if (!(std::abs(g.lat) <= 0.5 * constants::pi)) {
+    throw_input_error("latitude", "geodetic latitude must lie in [-pi/2, pi/2]");
+  }
   double xyz[3];
   const int status = eraGd2gc(ERFA_WGS84, g.lon, g.lat, g.height, xyz);
   if (status == -2) {
-    throw_input_error("latitude/height",
-                     "geodetic latitude outside [-pi/2, pi/2] or height too far below the ellipsoid");
+    throw_input_error("height", "height too far below the ellipsoid");
   }
   if (status != 0) {
     throw NumericalError("eraGd2gc failed with status " + std::to_string(status));

@@ -57,7 +57,7 @@ CartesianState<T> spherical_to_ecef(const SphericalState<T>& q) {
 // ERFA reports a failure (it does not for any finite position off the Earth's centre).
 Geodetic ecef_to_geodetic(const Vec3d& r_ecef);
 // Earth-fixed position of WGS-84 geodetic coordinates (ERFA eraGd2gc). Throws InputError for a
-// latitude outside [−π/2, π/2] or a height that puts the point below the Earth's centre.
+// latitude outside [−π/2, π/2] (ERFA does not check it).
 Vec3d geodetic_to_ecef(const Geodetic& g);
 
 }  // namespace sk::orbit
