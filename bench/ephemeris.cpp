@@ -35,6 +35,18 @@ void BM_SunMoon_JplDe405(benchmark::State& state) {
   sun_and_moon(state, *sk::make_jpl_ephemeris(std::string(SK_SHARED_DATA_DIR) +
                                               "/ephemerides/unxp0003.405"));
 }
+// The Chebyshev evaluation alone, at a TDB Julian date (no Epoch → TDB conversion).
+void BM_SunMoon_JplDe405AtTdbJd(benchmark::State& state) {
+  const sk::JplEphemeris de =
+      sk::JplEphemeris::read(std::string(SK_SHARED_DATA_DIR) + "/ephemerides/unxp0003.405");
+  double fraction = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(de.state(sk::Body::Sun, sk::Body::Earth, 2452700.5, fraction));
+    benchmark::DoNotOptimize(de.state(sk::Body::Moon, sk::Body::Earth, 2452700.5, fraction));
+    fraction += 1.1e-3;
+    if (fraction > 300.0) fraction = 0.0;
+  }
+}
 // The series alone at a given T (no Epoch → TT conversion).
 void BM_SunMoon_LowPrecisionSeriesOnly(benchmark::State& state) {
   double tc = 0.03;
@@ -86,6 +98,7 @@ BENCHMARK(BM_SunMoon_LowPrecision);
 BENCHMARK(BM_SunMoon_LowPrecisionSeriesOnly);
 BENCHMARK(BM_SunMoon_Meeus);
 BENCHMARK(BM_SunMoon_JplDe405);
+BENCHMARK(BM_SunMoon_JplDe405AtTdbJd);
 BENCHMARK(BM_EpochToTdb);
 BENCHMARK(BM_ThirdBodyAcceleration);
 BENCHMARK(BM_ShadowConical);
