@@ -36,6 +36,21 @@ TEST(MeeusSun, Example25b) {
   EXPECT_NEAR(p.distance / constants::astronomical_unit, 0.99760775, 0.5e-8);
 }
 
+// The same example's apparent longitude, λ = 199°54′21.818″, adds the nutation in longitude
+// (ERFA's IAU 1980 eraNut80; Meeus uses the same theory, truncated) and the annual aberration
+// −20.4898″/R (Meeus eq. 25.10). Tolerance 0.01″: the book's truncated nutation differs from the
+// full IAU 1980 series by a few mas.
+TEST(MeeusSun, Example25bApparentLongitude) {
+  const EclipticPosition p = sun_ecliptic_meeus(2448908.5);
+  double dpsi = 0.0;
+  double deps = 0.0;
+  eraNut80(2448908.5, 0.0, &dpsi, &deps);
+  const double apparent =
+      p.longitude + dpsi - 20.4898 * arcsec / (p.distance / constants::astronomical_unit);
+  const double published = (199.0 + 54.0 / 60.0 + 21.818 / 3600.0) * deg;
+  EXPECT_NEAR(apparent / arcsec, published / arcsec, 0.01);
+}
+
 // ERFA's eraMoon98 implements the same Meeus ch. 47 series independently (its own code, its own
 // rotation to GCRS). It takes the Moon's mean longitude from Simon et al. (1994), L′ =
 // 218.31665436° at J2000, where Meeus has 218.3164477°: a constant 0.7440″ in longitude, which we
