@@ -89,7 +89,7 @@ KeplerianElements<T> cartesian_to_keplerian(const CartesianState<T>& s,
 
   KeplerianElements<T> k;
   k.a = 1.0 / inv_a;
-  const Vec3<T> e_vec = ((v2 - mu / radius) * r - r.dot(v) * v) / mu;
+  const Vec3<T> e_vec = ((v2 - mu / radius) * r - r.dot(v) * v) / T(mu);
   k.e = sqrt(e_vec.dot(e_vec));
 
   const T h_xy = sqrt(h(0) * h(0) + h(1) * h(1));
