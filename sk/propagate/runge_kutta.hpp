@@ -97,6 +97,9 @@ struct AdaptiveSettings {
   double min_step = 1e-6;      // s; a smaller step needed means the problem is stiff or singular
   double max_step = std::numeric_limits<double>::infinity();
   long max_steps = 10'000'000;
+  // Number of leading state components that enter the error norm (0 = all). The variational
+  // equations ride along with the orbit's steps: their entries have other units and magnitudes.
+  int error_components = 0;
 };
 
 // Adaptive RKF7(8): advances one accepted step at a time so that the caller (the propagator) can look
@@ -151,7 +154,10 @@ class Rkf78Stepper {
       State y_new = rkf78_step(f_, t_, y_, h, &err, &k0_);
       evaluations_ += Rkf78Tableau::stages - 1;
       double ratio = 0.0;
-      for (int i = 0; i < y_new.size(); ++i) {
+      const int n_err = settings_.error_components > 0
+                            ? std::min<int>(settings_.error_components, static_cast<int>(y_new.size()))
+                            : static_cast<int>(y_new.size());
+      for (int i = 0; i < n_err; ++i) {
         const double yi = std::max(std::abs(scalar_value(y_[i])), std::abs(scalar_value(y_new[i])));
         const double e = std::abs(scalar_value(err[i])) / (settings_.abs_tol + settings_.rel_tol * yi);
         if (!(e <= ratio)) ratio = e;  // also catches NaN

@@ -1,0 +1,134 @@
+// The equations of motion of an Earth satellite: the sum of the force-model pieces of forces.hpp
+// (central or spherical-harmonic Earth gravity evaluated in ITRF, Sun and Moon point masses, cannonball
+// SRP with an Earth shadow, co-rotating drag, finite thrust) in GCRF, templated on the scalar type,
+// plus the position gradient ∂a/∂r used by the variational equations (gravity and third bodies).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "sk/core/constants.hpp"
+#include "sk/core/epoch.hpp"
+#include "sk/core/types.hpp"
+#include "sk/dynamics/earth_rotation.hpp"
+#include "sk/dynamics/forces.hpp"
+#include "sk/dynamics/scalar_value.hpp"
+#include "sk/dynamics/spacecraft.hpp"
+#include "sk/env/ephemeris.hpp"
+#include "sk/env/gravity.hpp"
+
+namespace sk {
+
+enum class ShadowModel { None, Cylindrical, Conical };
+
+// A finite burn at constant thrust and Isp along a fixed direction (unit vector, RTN or inertial).
+struct FiniteBurn {
+  Epoch start;
+  double duration = 0.0;  // s
+  double thrust = 0.0;    // N
+  double isp = 300.0;     // s
+  Vec3d direction = Vec3d::UnitY();
+  ThrustAxes axes = ThrustAxes::RTN;
+  Epoch end() const { return start + duration; }
+};
+
+// Atmospheric density (kg/m³) at a satellite position given in GCRF and in ITRF, with the Sun's GCRF
+// position for models with a diurnal bulge (Harris–Priester).
+using DensityFunction = std::function<double(const Epoch&, const Vec3d& r_gcrf, const Vec3d& r_itrf,
+                                             const Vec3d& r_sun)>;
+
+struct Dynamics {
+  Epoch reference_epoch;                    // t = 0 of the equations of motion (t in SI seconds)
+  double central_gm = constants::gm_earth;  // used when gravity_field is empty
+  std::shared_ptr<const SphericalHarmonicGravity> gravity_field;  // evaluated in ITRF
+  std::shared_ptr<const EarthRotation> earth_rotation;            // needed by the field and drag
+  std::shared_ptr<const SunMoonEphemeris> ephemeris;              // needed by Sun, Moon, SRP, drag
+  bool sun_gravity = false;
+  bool moon_gravity = false;
+  double gm_sun = constants::gm_sun;
+  double gm_moon = constants::gm_moon;
+  bool solar_radiation_pressure = false;
+  ShadowModel shadow = ShadowModel::Conical;
+  DensityFunction density;  // empty: no drag
+  Spacecraft spacecraft;
+};
+
+// Thrust acting during one integration segment (the propagator splits the integration at burn edges).
+struct ThrustCommand {
+  double thrust = 0.0;     // N
+  double mass_flow = 0.0;  // kg/s
+  Vec3d direction = Vec3d::UnitY();
+  ThrustAxes axes = ThrustAxes::RTN;
+};
+
+// What every force needs at one time, computed once per derivative evaluation (in double).
+struct DynamicsEnvironment {
+  double t = 0.0;
+  Epoch epoch;
+  Mat3d gcrf_to_itrf = Mat3d::Identity();
+  Vec3d sun = Vec3d::Zero();
+  Vec3d moon = Vec3d::Zero();
+  Vec3d earth_angular_velocity = Vec3d::Zero();  // GCRF, rad/s; filled when drag is on
+  bool have_rotation = false;
+  bool have_sun = false;
+  bool have_moon = false;
+};
+
+// Throws InputError when a piece that is switched on lacks what it needs (rotation, ephemeris).
+void validate(const Dynamics& d);
+
+DynamicsEnvironment environment_at(const Dynamics& d, double t);
+
+// Illuminated fraction of the solar disc seen from r (the shadow model of d).
+double illumination(const Dynamics& d, const Vec3d& r, const Vec3d& r_sun);
+
+// SRP acceleration per unit C_r (for the C_r column of the variational equations).
+Vec3d srp_acceleration_per_cr(const Dynamics& d, const DynamicsEnvironment& env, const Vec3d& r,
+                              double mass);
+
+// ∂a/∂r of the conservative part (gravity field or point mass, Sun, Moon). SRP, drag and thrust
+// gradients are neglected (documented in docs/notes/propagation.md).
+Mat3d acceleration_position_gradient(const Dynamics& d, const DynamicsEnvironment& env,
+                                     const Vec3d& r);
+
+// Total acceleration in GCRF.
+template <class T>
+Vec3<T> acceleration(const Dynamics& d, const DynamicsEnvironment& env, const Vec3<T>& r,
+                     const Vec3<T>& v, const T& mass, std::span<const ThrustCommand> thrust = {}) {
+  Vec3<T> a;
+  if (d.gravity_field) {
+    const Mat3<T> R = env.gcrf_to_itrf.template cast<T>();
+    const Vec3<T> r_itrf = R * r;
+    a = R.transpose() * d.gravity_field->acceleration(r_itrf);
+  } else {
+    a = central_gravity_acceleration(r, d.central_gm);
+  }
+  if (d.sun_gravity) a += third_body_acceleration(r, env.sun, d.gm_sun);
+  if (d.moon_gravity) a += third_body_acceleration(r, env.moon, d.gm_moon);
+  if (d.solar_radiation_pressure) {
+    const Vec3d r0(scalar_value(r[0]), scalar_value(r[1]), scalar_value(r[2]));
+    const double nu = illumination(d, r0, env.sun);
+    if (nu > 0.0) {
+      // C_r A/m with the running mass when it is integrated: its constant part (SRP is small enough
+      // that the mass sensitivity of SRP is not needed).
+      const double cram = d.spacecraft.cr * d.spacecraft.srp_area / scalar_value(mass);
+      a += solar_radiation_pressure_acceleration(r, env.sun, cram, nu);
+    }
+  }
+  if (d.density) {
+    const Vec3d r0(scalar_value(r[0]), scalar_value(r[1]), scalar_value(r[2]));
+    const double rho = d.density(env.epoch, r0, Vec3d(env.gcrf_to_itrf * r0), env.sun);
+    if (rho > 0.0) {
+      const double cdam = d.spacecraft.cd * d.spacecraft.drag_area / scalar_value(mass);
+      a += drag_acceleration(r, v, rho, cdam, env.earth_angular_velocity);
+    }
+  }
+  for (const ThrustCommand& c : thrust) {
+    a += thrust_acceleration(r, v, mass, c.thrust, c.direction, c.axes);
+  }
+  return a;
+}
+
+}  // namespace sk

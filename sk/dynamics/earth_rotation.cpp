@@ -1,0 +1,114 @@
+#include "sk/dynamics/earth_rotation.hpp"
+
+#include <erfa.h>
+
+#include <cmath>
+
+#include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
+
+namespace sk {
+
+namespace {
+
+Mat3d from_erfa(const double m[3][3]) {
+  Mat3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  return r;
+}
+
+// dERA/dt per SI second of UT1 (IERS 2010 eq. 5.15).
+constexpr double era_rate = constants::two_pi * 1.00273781191135448 / constants::seconds_per_day;
+
+Mat3d rotation_z(double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat3d r;
+  r << c, s, 0, -s, c, 0, 0, 0, 1;
+  return r;
+}
+
+Mat3d rotation_z_rate(double angle, double rate) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Mat3d r;
+  r << -s, c, 0, -c, -s, 0, 0, 0, 0;
+  return rate * r;
+}
+
+EarthRotationState assemble(const Mat3d& q, const Mat3d& w, double era) {
+  return {w * rotation_z(era) * q, w * rotation_z_rate(era, era_rate) * q};
+}
+
+}  // namespace
+
+EarthRotationState gcrf_to_itrf_exact(const Epoch& t, const EarthOrientationSample& eop) {
+  const auto [tt1, tt2] = t.jd(TimeScale::TT);
+  double x, y, s;
+  eraXys06a(tt1, tt2, &x, &y, &s);
+  double rc2i[3][3];
+  eraC2ixys(x + eop.dx, y + eop.dy, s, rc2i);
+  const auto [u1, u2] = t.jd(TimeScale::UT1, eop.ut1_minus_utc);
+  const double era = eraEra00(u1, u2);
+  double rpom[3][3];
+  eraPom00(eop.xp, eop.yp, eraSp00(tt1, tt2), rpom);
+  return assemble(from_erfa(rc2i), from_erfa(rpom), era);
+}
+
+EarthRotation::EarthRotation(const Epoch& begin, const Epoch& end, EarthOrientationSource eop,
+                             double node_spacing)
+    : begin_(begin), eop_(std::move(eop)), spacing_(node_spacing), first_node_(0.0) {
+  const auto [j1, j2] = begin_.jd(TimeScale::TAI);
+  tai_jd1_ = j1;
+  tai_jd2_ = j2;
+  if (!(node_spacing >= 0.0) || !std::isfinite(node_spacing)) {
+    throw InputError("EarthRotation: node spacing must be finite and non-negative");
+  }
+  if (spacing_ == 0.0) return;
+  const double span = std::abs(end - begin);
+  const double lo = std::min(0.0, end - begin);
+  first_node_ = lo - spacing_;
+  const int n = static_cast<int>(std::ceil(span / spacing_)) + 3;
+  nodes_.reserve(n);
+  for (int k = 0; k < n; ++k) nodes_.push_back(node_at(begin_ + (first_node_ + k * spacing_)));
+}
+
+EarthRotation::Node EarthRotation::node_at(const Epoch& t) const {
+  const EarthOrientationSample eop = eop_ ? eop_(t) : EarthOrientationSample{};
+  const auto [tt1, tt2] = t.jd(TimeScale::TT);
+  double x, y, s;
+  eraXys06a(tt1, tt2, &x, &y, &s);
+  double rc2i[3][3];
+  eraC2ixys(x + eop.dx, y + eop.dy, s, rc2i);
+  double rpom[3][3];
+  eraPom00(eop.xp, eop.yp, eraSp00(tt1, tt2), rpom);
+  return {from_erfa(rc2i), from_erfa(rpom), eop.ut1_minus_utc - t.tai_minus_utc()};
+}
+
+EarthRotationState EarthRotation::state(double seconds) const {
+  const double u = (seconds - first_node_) / spacing_;
+  const int k = spacing_ > 0.0 ? static_cast<int>(std::floor(u)) : -1;
+  if (k < 0 || k + 1 >= static_cast<int>(nodes_.size())) {
+    const Epoch t = begin_ + seconds;
+    return gcrf_to_itrf_exact(t, eop_ ? eop_(t) : EarthOrientationSample{});
+  }
+  const double w = u - k;
+  const Node& a = nodes_[k];
+  const Node& b = nodes_[k + 1];
+  const Mat3d q = (1.0 - w) * a.celestial_to_intermediate + w * b.celestial_to_intermediate;
+  const Mat3d pm = (1.0 - w) * a.polar_motion + w * b.polar_motion;
+  const double ut1_minus_tai = (1.0 - w) * a.ut1_minus_tai + w * b.ut1_minus_tai;
+  const double era = eraEra00(tai_jd1_, tai_jd2_ + (seconds + ut1_minus_tai) / constants::seconds_per_day);
+  return assemble(q, pm, era);
+}
+
+Mat3d EarthRotation::gcrf_to_itrf(double seconds) const { return state(seconds).rotation; }
+
+Vec3d EarthRotation::angular_velocity_gcrf(double seconds) const {
+  const EarthRotationState s = state(seconds);
+  // Ṙ = −[ω_itrf×] R, with ω along the CIP; in GCRF ω = Rᵀ ω_itrf.
+  const Mat3d omega_cross = -s.rotation_rate * s.rotation.transpose();
+  const Vec3d w_itrf(omega_cross(2, 1), omega_cross(0, 2), omega_cross(1, 0));
+  return s.rotation.transpose() * w_itrf;
+}
+
+}  // namespace sk
