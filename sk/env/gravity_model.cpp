@@ -14,6 +14,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <string_view>
 #include <utility>
@@ -61,6 +62,24 @@ double normalisation_factor(int n, int m) {
   for (int k = n - m + 1; k <= n + m; ++k) ratio /= static_cast<long double>(k);
   const long double delta = m == 0 ? 1.0L : 2.0L;
   return static_cast<double>(std::sqrt(delta * (2.0L * n + 1.0L) * ratio));
+}
+
+GravityModel gravity_model_at_epoch(const GravityModel& model, const Epoch& epoch) {
+  GravityModel result = model;
+  result.time_variations.clear();
+  if (model.time_variations.empty()) return result;
+  const double mjd = epoch.mjd(TimeScale::TT);
+  for (const GravityTimeVariation& v : model.time_variations) {
+    const double dt_years = (mjd - v.t0_mjd) / 365.25;
+    double factor = dt_years;
+    if (v.kind != GravityTimeVariation::Kind::trend) {
+      const double angle = 2.0 * 3.14159265358979323846 * dt_years / v.period_years;
+      factor = v.kind == GravityTimeVariation::Kind::cosine ? std::cos(angle) : std::sin(angle);
+    }
+    result.set(v.n, v.m, result.c(v.n, v.m) + factor * v.c, result.s(v.n, v.m) + factor * v.s);
+  }
+  result.notes.push_back("time-variable terms evaluated at " + epoch.to_iso(TimeScale::TT) + " TT");
+  return result;
 }
 
 namespace {
@@ -187,6 +206,21 @@ GravityModel assemble(const std::string& file, std::string name, double gm, doub
 
 // ----- ICGEM -------------------------------------------------------------------------------------
 
+// ICGEM epochs are yyyymmdd or yyyymmdd.hhmm; returned as an MJD (TT; the format names no scale,
+// and a minute is immaterial for annual terms).
+double parse_icgem_date(const std::string& text, const Place& at) {
+  const double value = parse_real(text, at, "epoch yyyymmdd");
+  const double whole = std::floor(value);
+  const int ymd = static_cast<int>(whole);
+  const int year = ymd / 10000, month = ymd / 100 % 100, day = ymd % 100;
+  const int hhmm = static_cast<int>(std::lround((value - whole) * 1e4));
+  if (year < 1900 || year > 2200 || month < 1 || month > 12 || day < 1 || day > 31 ||
+      hhmm / 100 > 23 || hhmm % 100 > 59)
+    throw InputError(at.file, at.line, at.key, "epoch '" + text + "' is not yyyymmdd[.hhmm]");
+  return Epoch::from_calendar(year, month, day, hhmm / 100, hhmm % 100, 0.0, TimeScale::TT)
+      .mjd(TimeScale::TT);
+}
+
 bool is_icgem_data_key(const std::string& key) {
   return key == "gfc" || key == "gfct" || key == "trnd" || key == "dot" || key == "acos" ||
          key == "asin";
@@ -198,6 +232,8 @@ GravityModel read_icgem(const std::string& file, const std::vector<std::string>&
   int gm_line = 0, radius_line = 0, declared_degree = -1;
   std::string tide_system = "unknown";
   bool unnormalised = false;
+  std::size_t sigma_columns =
+      2;  // "errors": no → 0, formal/calibrated → 2, calibrated_and_formal → 4
 
   std::size_t i = 0;
   bool header_closed = false;
@@ -242,6 +278,16 @@ GravityModel read_icgem(const std::string& file, const std::vector<std::string>&
         throw InputError(file, line_no, key,
                          "tide_system '" + t + "' is not tide_free, zero_tide or mean_tide");
       tide_system = t;
+    } else if (key == "errors") {
+      const std::string& e = value();
+      if (e == "no")
+        sigma_columns = 0;
+      else if (e == "formal" || e == "calibrated")
+        sigma_columns = 2;
+      else if (e == "calibrated_and_formal")
+        sigma_columns = 4;
+      else
+        throw InputError(file, line_no, key, "unknown errors kind '" + e + "'");
     } else if (key == "norm") {
       const std::string& n = value();
       if (n == "fully_normalized") {
@@ -265,9 +311,10 @@ GravityModel read_icgem(const std::string& file, const std::vector<std::string>&
     throw InputError(file, end_of_head_line, "radius", "missing from the header");
 
   std::vector<Coefficient> coefficients;
+  std::vector<GravityTimeVariation> variations;
   std::set<std::pair<int, int>> seen;
+  std::map<std::pair<int, int>, double> gfct_epoch_mjd;  // t0 of each gfct, for dot/trnd without t0
   int highest_degree = 0;
-  int time_variable_records = 0;
   for (; i < lines.size(); ++i) {
     const int line_no = static_cast<int>(i) + 1;
     const std::vector<std::string> w = split_words(lines[i]);
@@ -290,34 +337,82 @@ GravityModel read_icgem(const std::string& file, const std::vector<std::string>&
       throw InputError(file, line_no, key,
                        "degree " + std::to_string(n) + " exceeds the header's max_degree " +
                            std::to_string(declared_degree));
+    // Fields after the sigmas: gfct/trnd: t0 [t1]; acos/asin: period, or t0 t1 period (format 2.0).
+    const std::size_t first_extra = 5 + sigma_columns;
+    const std::size_t extra = w.size() > first_extra ? w.size() - first_extra : 0;
+    const auto epoch_field = [&](std::size_t k) { return parse_icgem_date(w[k], at); };
     if (key == "gfc" || key == "gfct") {
       if (!seen.insert({n, m}).second)
-        throw InputError(
-            file, line_no, key,
-            "coefficient (" + std::to_string(n) + "," + std::to_string(m) + ") given twice");
-      if (key == "gfct" && w.size() < 8)
-        throw InputError(file, line_no, key, "gfct record without its reference epoch t0");
+        throw InputError(file, line_no, key,
+                         "coefficient (" + std::to_string(n) + "," + std::to_string(m) +
+                             ") given twice (piecewise models with several validity intervals "
+                             "are not supported)");
+      if (key == "gfct") {
+        if (extra < 1)
+          throw InputError(file, line_no, key, "gfct record without its reference epoch t0");
+        gfct_epoch_mjd[{n, m}] = epoch_field(first_extra);
+      }
       coefficients.push_back({n, m, c, s});
       highest_degree = std::max(highest_degree, n);
-    } else {
-      ++time_variable_records;
+      continue;
     }
+    GravityTimeVariation v;
+    v.n = n;
+    v.m = m;
+    v.c = c;
+    v.s = m == 0 ? 0.0 : s;
+    const auto reference = gfct_epoch_mjd.find({n, m});
+    if (key == "trnd" || key == "dot") {
+      v.kind = GravityTimeVariation::Kind::trend;
+      if (extra >= 1) {
+        v.t0_mjd = epoch_field(first_extra);
+      } else if (reference != gfct_epoch_mjd.end()) {
+        v.t0_mjd = reference->second;
+      } else {
+        throw InputError(file, line_no, key,
+                         "trend record without t0 and without a preceding gfct");
+      }
+    } else {
+      v.kind =
+          key == "acos" ? GravityTimeVariation::Kind::cosine : GravityTimeVariation::Kind::sine;
+      if (extra == 1 && reference != gfct_epoch_mjd.end()) {
+        v.t0_mjd = reference->second;
+      } else if (extra == 3) {
+        v.t0_mjd = epoch_field(first_extra);
+      } else {
+        throw InputError(file, line_no, key,
+                         "periodic record needs a period (after a gfct) or t0, t1 and a period");
+      }
+      v.period_years = parse_real(w.back(), at, "period");
+      if (!(v.period_years > 0.0)) throw InputError(file, line_no, key, "period must be positive");
+    }
+    variations.push_back(v);
   }
-  if (unnormalised)
+  if (unnormalised) {
     for (Coefficient& k : coefficients) {
       const double f = normalisation_factor(k.n, k.m);
       k.c /= f;
       k.s /= f;
     }
+    for (GravityTimeVariation& v : variations) {
+      const double f = normalisation_factor(v.n, v.m);
+      v.c /= f;
+      v.s /= f;
+    }
+  }
   GravityModel model =
       assemble(file, name, gm, radius, tide_system,
                declared_degree >= 0 ? declared_degree : highest_degree, coefficients);
+  for (const GravityTimeVariation& v : variations)
+    if (v.n > model.max_degree)
+      throw InputError(file, 0, "max_degree", "time-variable term beyond the model's degree");
+  model.time_variations = std::move(variations);
   if (unnormalised)
     model.notes.push_back("file was unnormalized; coefficients converted to fully normalised");
-  if (time_variable_records > 0)
-    model.notes.push_back(std::to_string(time_variable_records) +
-                          " time-variable records (trnd/dot/acos/asin) not applied; static part "
-                          "(gfc, gfct at its t0) used");
+  if (!model.time_variations.empty())
+    model.notes.push_back(std::to_string(model.time_variations.size()) +
+                          " time-variable terms: coefficients are the mean field at t0 until "
+                          "gravity_model_at_epoch() is applied");
   return model;
 }
 

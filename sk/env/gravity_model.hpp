@@ -7,7 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "sk/core/epoch.hpp"
+
 namespace sk {
+
+// One time-variable term of an ICGEM 1.0/2.0 model (records dot/trnd, acos, asin), added to C̄_nm,
+// S̄_nm at epoch t as  trend: (c, s)·Δt,  cosine: (c, s)·cos(2πΔt/P),  sine: (c, s)·sin(2πΔt/P),
+// with Δt = (t − t0) in Julian years (ICGEM format 2.0, §2; the formula in EIGEN-6S's header).
+struct GravityTimeVariation {
+  enum class Kind { trend, cosine, sine };
+  int n = 0, m = 0;
+  Kind kind = Kind::trend;
+  double c = 0.0, s = 0.0;    // per year for a trend, amplitudes otherwise (fully normalised)
+  double t0_mjd = 0.0;        // reference epoch (the file's yyyymmdd[.hhmm], taken as TT)
+  double period_years = 0.0;  // cosine and sine only
+};
 
 // A gravity field as read from its source. Coefficients are fully normalised:
 //   U = GM/r Σ_n (R/r)^n Σ_m P̄_nm(sin φ) (C̄_nm cos mλ + S̄_nm sin mλ),
@@ -21,9 +35,11 @@ struct GravityModel {
   std::string tide_system = "unknown";
   int max_degree = 0;
   int max_order = 0;
-  // Facts about the source a user should know (assumed constants, ignored time-variable terms,
-  // ...).
+  // Facts about the source a user should know (assumed constants, time-variable terms, ...).
   std::vector<std::string> notes;
+  // ICGEM time-variable terms; the coefficients above are then the gfct values (mean field at t0).
+  // Empty for a static model. Apply them with gravity_model_at_epoch().
+  std::vector<GravityTimeVariation> time_variations;
 
   GravityModel() = default;
   // A field with all coefficients zero except C̄_00 = 1.
@@ -44,6 +60,10 @@ struct GravityModel {
 // N_nm = sqrt((2 − δ_m0)(2n+1)(n−m)!/(n+m)!), so that C_nm(unnormalised) = N_nm C̄_nm.
 // Accurate to a few ulp for n ≤ 150 (the factorial ratio is formed in long double).
 double normalisation_factor(int n, int m);
+
+// The model with its time-variable terms evaluated at `epoch` (coefficients only; time_variations
+// cleared). A static model is returned unchanged.
+GravityModel gravity_model_at_epoch(const GravityModel& model, const Epoch& epoch);
 
 // Reads an ICGEM (.gfc), EGM ASCII or GMAT .cof file, plain or gzip (detected from the content,
 // not the name). Throws sk::InputError(file, line, key, message) on anything it cannot accept.

@@ -103,8 +103,56 @@ TEST(GravityReaders, IcgemEigen6s) {
   EXPECT_EQ(m.max_order, 20);
   EXPECT_EQ(m.c(2, 0), -4.84165299820e-04);  // gfct static part at t0
   EXPECT_EQ(m.c(3, 0), 9.57211326674e-07);
-  ASSERT_FALSE(m.notes.empty());  // trnd/acos/asin records are reported as not applied
-  EXPECT_NE(m.notes.back().find("not applied"), std::string::npos);
+  // Per (n, m) ≤ 20 the file has gfct + trnd + 2 acos + 2 asin: five time-variable terms each.
+  EXPECT_EQ(m.time_variations.size(),
+            5u * (21 * 22 / 2 - 3));  // all but the gfc (0,0), (1,0), (1,1)
+}
+
+// ICGEM 2.0 time variation (EIGEN-6S header formula): G(t) = gfct + trnd·Δt + Σ acos cos(2πΔt/P) +
+// asin sin(2πΔt/P), Δt in years from t0 = 2005-01-01. The expected value uses the file's literal
+// C̄20 records and the day count 2005-01-01 → 2010-01-01 = 1826 d (one leap day, 2008).
+TEST(GravityReaders, IcgemTimeVariableTermsEvaluated) {
+  const GravityModel m = read_gravity_model(data("eigen-6s-truncated.gfc"));
+  const double dt = 1826.0 / 365.25;
+  const double two_pi = 2.0 * 3.14159265358979323846;
+  const double expected = -4.84165299820e-04 + -1.26059939709e-11 * dt +
+                          4.10019292536e-11 * std::cos(two_pi * dt / 1.0) +
+                          5.32367408468e-11 * std::sin(two_pi * dt / 1.0) +
+                          3.33920225943e-11 * std::cos(two_pi * dt / 0.5) +
+                          -2.44369818145e-11 * std::sin(two_pi * dt / 0.5);
+  const GravityModel at_2010 =
+      gravity_model_at_epoch(m, Epoch::from_calendar(2010, 1, 1, 0, 0, 0.0, TimeScale::TT));
+  // Same doubles, same formula, other summation order: a few ulp of C̄20 (1e-19).
+  EXPECT_NEAR(at_2010.c(2, 0), expected, 1e-19);
+  EXPECT_TRUE(at_2010.time_variations.empty());
+  // At t0 the periodic cosines count fully: gfct + acos1 + acos2.
+  const GravityModel at_t0 =
+      gravity_model_at_epoch(m, Epoch::from_calendar(2005, 1, 1, 0, 0, 0.0, TimeScale::TT));
+  EXPECT_NEAR(at_t0.c(2, 0), -4.84165299820e-04 + 4.10019292536e-11 + 3.33920225943e-11, 1e-19);
+  // Coefficients beyond the time-variable ones are untouched.
+  const GravityModel static_model = default_gravity_model();
+  const GravityModel same = gravity_model_at_epoch(static_model, Epoch());
+  EXPECT_EQ(same.c(10, 10), static_model.c(10, 10));
+}
+
+// ICGEM 1.0: "dot" drift records refer to the t0 of the preceding gfct (EIGEN-5C style).
+TEST(GravityReaders, IcgemDotRecordsUseGfctEpoch) {
+  const ScratchFile f("dot.gfc",
+                      "product_type gravity_field\nearth_gravity_constant 3.986004415E+14\n"
+                      "radius 6378136.46\nmax_degree 2\nerrors calibrated\nend_of_head\n"
+                      "gfct   2    0 -.484165270522D-03 0.0 0.2709D-10 0.0D+00 20041001\n"
+                      "dot    2    0 0.116275500000D-10 0.0 0.0 0.0\n");
+  const GravityModel m = read_gravity_model(f.path());
+  ASSERT_EQ(m.time_variations.size(), 1u);
+  // 2004-10-01 → 2005-10-01 is 365 days.
+  const GravityModel later =
+      gravity_model_at_epoch(m, Epoch::from_calendar(2005, 10, 1, 0, 0, 0.0, TimeScale::TT));
+  EXPECT_NEAR(later.c(2, 0), -0.484165270522e-03 + 0.1162755e-10 * 365.0 / 365.25, 1e-19);
+  const ScratchFile orphan("orphan.gfc",
+                           "product_type gravity_field\nearth_gravity_constant 3.986004415E+14\n"
+                           "radius 6378136.46\nend_of_head\n"
+                           "dot    2    0 0.116275500000D-10 0.0 0.0 0.0\n");
+  expect_rejected(orphan.path(), 5, "dot");
 }
 
 TEST(GravityReaders, PlainAndGzipGiveTheSameModel) {
