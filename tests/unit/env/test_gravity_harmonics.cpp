@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sk/core/constants.hpp"
@@ -188,9 +189,10 @@ Mat3d finite_difference_gradient(const SphericalHarmonicGravity& field, const Ve
 }
 
 TEST(GravityHarmonics, GradientMatchesFiniteDifferenceAndLaplace) {
-  for (int degree : {2, 10, 70}) {
+  const std::pair<int, int> degree_order[] = {{2, 2}, {10, 10}, {8, 3}, {10, 0}, {70, 70}};
+  for (const auto& [degree, order] : degree_order) {
     const GravityModel model = degree <= 10 ? uniform_random_field(10, 11) : jgm3();
-    const SphericalHarmonicGravity field(model, degree, degree);
+    const SphericalHarmonicGravity field(model, degree, order);
     for (const Vec3d& r : sample_points()) {
       Mat3d gradient;
       const Vec3d a = field.acceleration(r, &gradient);
