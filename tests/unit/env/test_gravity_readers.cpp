@@ -2,6 +2,7 @@
 // literal text of /work/shared/data/gravity (copied here by hand), bad files must be rejected with
 // the offending line and key, and the embedded EGM96 table must equal the published file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cmath>
@@ -20,11 +21,12 @@ std::string data(const std::string& name) {
   return std::string(SK_SHARED_DATA_DIR) + "/gravity/" + name;
 }
 
-// A scratch file under the build tree, removed when the test ends.
+// A scratch file in the test temp directory (process id in the name: several builds may run the
+// suite at once), removed when the test ends.
 class ScratchFile {
  public:
   ScratchFile(const std::string& name, const std::string& content, bool gzip = false)
-      : path_(testing::TempDir() + name) {
+      : path_(testing::TempDir() + "sk_gravity_" + std::to_string(::getpid()) + "_" + name) {
     if (gzip) {
       gzFile f = gzopen(path_.c_str(), "wb");
       gzwrite(f, content.data(), static_cast<unsigned>(content.size()));
