@@ -66,8 +66,8 @@ EarthRotation::EarthRotation(const Epoch& begin, const Epoch& end, EarthOrientat
   if (spacing_ == 0.0) return;
   const double span = std::abs(end - begin);
   const double lo = std::min(0.0, end - begin);
-  first_node_ = lo - spacing_;
-  const int n = static_cast<int>(std::ceil(span / spacing_)) + 3;
+  first_node_ = lo - 2.0 * spacing_;
+  const int n = static_cast<int>(std::ceil(span / spacing_)) + 5;
   nodes_.reserve(n);
   for (int k = 0; k < n; ++k) nodes_.push_back(node_at(begin_ + (first_node_ + k * spacing_)));
 }
@@ -85,18 +85,26 @@ EarthRotation::Node EarthRotation::node_at(const Epoch& t) const {
 }
 
 EarthRotationState EarthRotation::state(double seconds) const {
-  const double u = (seconds - first_node_) / spacing_;
-  const int k = spacing_ > 0.0 ? static_cast<int>(std::floor(u)) : -1;
-  if (k < 0 || k + 1 >= static_cast<int>(nodes_.size())) {
+  const double u = spacing_ > 0.0 ? (seconds - first_node_) / spacing_ : -1.0;
+  const int k = static_cast<int>(std::floor(u));
+  if (spacing_ == 0.0 || k < 1 || k + 2 >= static_cast<int>(nodes_.size())) {
     const Epoch t = begin_ + seconds;
     return gcrf_to_itrf_exact(t, eop_ ? eop_(t) : EarthOrientationSample{});
   }
+  // Cubic Lagrange interpolation through nodes k−1 … k+2: the largest short-period nutation terms
+  // (13.66 d, ≈ 0.09″ in X) would leave ≈ 3 cm at GEO with linear interpolation over 6 h; the cubic
+  // leaves < 0.1 mm (measured in the unit test).
   const double w = u - k;
-  const Node& a = nodes_[k];
-  const Node& b = nodes_[k + 1];
-  const Mat3d q = (1.0 - w) * a.celestial_to_intermediate + w * b.celestial_to_intermediate;
-  const Mat3d pm = (1.0 - w) * a.polar_motion + w * b.polar_motion;
-  const double ut1_minus_tai = (1.0 - w) * a.ut1_minus_tai + w * b.ut1_minus_tai;
+  const double l[4] = {-w * (w - 1.0) * (w - 2.0) / 6.0, (w + 1.0) * (w - 1.0) * (w - 2.0) / 2.0,
+                       -(w + 1.0) * w * (w - 2.0) / 2.0, (w + 1.0) * w * (w - 1.0) / 6.0};
+  Mat3d q = Mat3d::Zero(), pm = Mat3d::Zero();
+  double ut1_minus_tai = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Node& n = nodes_[k - 1 + i];
+    q += l[i] * n.celestial_to_intermediate;
+    pm += l[i] * n.polar_motion;
+    ut1_minus_tai += l[i] * n.ut1_minus_tai;
+  }
   const double era = eraEra00(tai_jd1_, tai_jd2_ + (seconds + ut1_minus_tai) / constants::seconds_per_day);
   return assemble(q, pm, era);
 }

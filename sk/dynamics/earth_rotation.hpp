@@ -1,9 +1,11 @@
 // GCRF → ITRF rotation for the force models, fast enough to call at every derivative evaluation.
 // The IAU 2006/2000A CIO-based chain (IERS Conventions 2010 §5.4.4, via ERFA: eraXys06a, eraC2ixys,
 // eraEra00, eraSp00, eraPom00) is evaluated exactly on a grid of nodes; between nodes the slowly
-// varying precession-nutation matrix Q(t)ᵀ and polar-motion matrix W(t) are interpolated linearly and
-// the Earth rotation angle is computed exactly from UT1 (UT1−TAI interpolated linearly, which is
-// continuous across leap seconds): R = W · R3(ERA) · Q. The error this adds is measured in
+// varying precession-nutation matrix Q(t)ᵀ and polar-motion matrix W(t) are interpolated (cubic
+// Lagrange, elementwise) and the Earth rotation angle is computed exactly from UT1 (UT1−TAI
+// interpolated the same way; it is continuous across leap seconds): R = W · R3(ERA) · Q.
+// The rate Ṙ keeps only the Earth rotation (dERA/dt): it neglects dQ/dt and dW/dt (precession
+// ≈ 7.7e-12 rad/s), i.e. 0.3 mm/s at GEO — good for the co-rotating atmosphere it is used for. The error this adds is measured in
 // tests/unit/dynamics/test_earth_rotation.cpp and documented in docs/notes/propagation.md.
 #pragma once
 
@@ -37,7 +39,7 @@ EarthRotationState gcrf_to_itrf_exact(const Epoch& t, const EarthOrientationSamp
 
 class EarthRotation {
  public:
-  // Nodes every node_spacing seconds over [begin, end] (extended by one node on either side); epochs
+  // Nodes every node_spacing seconds over [begin, end] (extended by two nodes on either side); epochs
   // outside fall back to the exact chain. node_spacing = 0 disables the grid (always exact).
   EarthRotation(const Epoch& begin, const Epoch& end, EarthOrientationSource eop,
                 double node_spacing = 21600.0);
