@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sk/conjunction/probability2d.hpp"
+#include "sk/conjunction/probability3d.hpp"
 #include "sk/conjunction/two_body.hpp"
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
@@ -172,6 +173,8 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       }
     } else if (m == "max_scaled") {
       a.pc["max_scaled"] = pc_max_over_scaling(pe.encounter).pc;
+    } else if (m == "coppola3d") {
+      a.pc["coppola3d"] = pc_coppola_3d(p, s, a.hard_body_radius_m);
     } else if (m == "montecarlo") {
       MonteCarloOptions mo;
       mo.samples = options.monte_carlo_samples;
@@ -181,7 +184,7 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       a.monte_carlo = r;
     } else {
       throw InputError("unknown method '" + m +
-                       "' (foster, chan, alfano, patera, alfriend, max, max_scaled, montecarlo)");
+                       "' (foster, chan, alfano, patera, alfriend, max, max_scaled, coppola3d, montecarlo)");
     }
   }
   return a;
