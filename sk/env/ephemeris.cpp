@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "sk/core/error.hpp"
 #include "sk/env/jpl_ephemeris.hpp"
@@ -429,14 +431,53 @@ class MeeusEphemeris final : public SunMoonEphemeris {
   Vec3d moon(const Epoch& t) const override { return moon_position_meeus(t); }
 };
 
+// The DE adapter. Epoch → TDB through eraDtdb (~800 periodic terms) costs ~25 times the Chebyshev
+// evaluation, so TDB − TT is tabulated once, every 2 days over the file, and interpolated with
+// 4-point Lagrange polynomials. Measured against eraDtdb at every epoch: ≤ 0.17 mm in the
+// geocentric Sun, ≤ 6 µm in the Moon (a 4-day grid gave 0.8 mm). Building the table costs ~8 µs
+// per node (1.6 s for a complete 1100-year DE440; read a sub-span for less).
 class JplSunMoonEphemeris final : public SunMoonEphemeris {
  public:
-  explicit JplSunMoonEphemeris(JplEphemeris de) : de_(std::move(de)) {}
-  Vec3d sun(const Epoch& t) const override { return de_.position(Body::Sun, Body::Earth, t); }
-  Vec3d moon(const Epoch& t) const override { return de_.position(Body::Moon, Body::Earth, t); }
+  explicit JplSunMoonEphemeris(JplEphemeris de) : de_(std::move(de)) {
+    const auto [s1, s2] = de_.start().jd(TimeScale::TT);
+    const auto [e1, e2] = de_.end().jd(TimeScale::TT);
+    grid_start_ = std::floor(s1 + s2) - 2.0 * grid_step_days_;
+    const double grid_end = e1 + e2 + 2.0 * grid_step_days_;
+    for (double jd = grid_start_; jd <= grid_end + grid_step_days_; jd += grid_step_days_) {
+      const Epoch node = Epoch::from_jd(jd, 0.0, TimeScale::TT);
+      const auto [t1, t2] = node.jd(TimeScale::TT);
+      const auto [b1, b2] = node.jd(TimeScale::TDB);
+      tdb_minus_tt_.push_back(((b1 - t1) + (b2 - t2)) * constants::seconds_per_day);
+    }
+  }
+  Vec3d sun(const Epoch& t) const override {
+    const auto [jd1, jd2] = tdb_jd(t);
+    return de_.state(Body::Sun, Body::Earth, jd1, jd2).head<3>();
+  }
+  Vec3d moon(const Epoch& t) const override {
+    const auto [jd1, jd2] = tdb_jd(t);
+    return de_.state(Body::Moon, Body::Earth, jd1, jd2).head<3>();
+  }
 
  private:
+  std::pair<double, double> tdb_jd(const Epoch& t) const {
+    const auto [jd1, jd2] = t.jd(TimeScale::TT);
+    const double x = ((jd1 - grid_start_) + jd2) / grid_step_days_;
+    const auto n = static_cast<std::ptrdiff_t>(tdb_minus_tt_.size());
+    const auto i = static_cast<std::ptrdiff_t>(std::floor(x)) - 1;
+    if (i < 0 || i + 3 >= n) return t.jd(TimeScale::TDB);  // outside the file: DE will say so
+    const double u = x - static_cast<double>(i);           // in [1, 2)
+    const double* y = &tdb_minus_tt_[static_cast<std::size_t>(i)];
+    const double dt = -(u - 1) * (u - 2) * (u - 3) / 6.0 * y[0] +
+                      u * (u - 2) * (u - 3) / 2.0 * y[1] - u * (u - 1) * (u - 3) / 2.0 * y[2] +
+                      u * (u - 1) * (u - 2) / 6.0 * y[3];
+    return {jd1, jd2 + dt / constants::seconds_per_day};
+  }
+
   JplEphemeris de_;
+  static constexpr double grid_step_days_ = 2.0;
+  double grid_start_ = 0.0;           // TT Julian date of the first node
+  std::vector<double> tdb_minus_tt_;  // seconds, at the nodes
 };
 
 }  // namespace

@@ -277,12 +277,21 @@ TEST(JplEphemeris, CorruptHeaderIsAnInputError) {
   expect_input_error(write_temp("bad_record.440", bytes), "record");
 }
 
-// The JPL adapter of the SunMoonEphemeris interface returns the same geocentric vectors.
-TEST(JplEphemeris, SunMoonAdapter) {
-  const auto eph = make_jpl_ephemeris(de405_path);
-  const Epoch t = de405().start() + 123.4 * 86400.0;
-  EXPECT_EQ(eph->moon(t), de405().position(Body::Moon, Body::Earth, t));
-  EXPECT_EQ(eph->sun(t), de405().position(Body::Sun, Body::Earth, t));
+// The SunMoonEphemeris adapter interpolates a 2-day table of TDB − TT instead of calling
+// eraDtdb for each epoch; against the exact conversion (Epoch::jd(TDB)) the geocentric Sun (which
+// moves 30 km/s, so 1 mm ↔ 33 ns) and Moon must agree to 1 mm everywhere in both files.
+TEST(JplEphemeris, SunMoonAdapterMatchesExactTdb) {
+  for (const auto& [path, e] : {std::pair{de405_path, &de405()}, {de440_path, &de440()}}) {
+    const auto eph = make_jpl_ephemeris(path);
+    const double span = e->end() - e->start();
+    for (double f = 0.0; f <= 1.0; f += 1.0 / 499.0) {
+      const Epoch t = e->start() + f * span;
+      EXPECT_LT((eph->sun(t) - e->position(Body::Sun, Body::Earth, t)).norm(), 1e-3);
+      EXPECT_LT((eph->moon(t) - e->position(Body::Moon, Body::Earth, t)).norm(), 1e-3);
+    }
+    EXPECT_NO_THROW(eph->sun(e->end()));
+    EXPECT_THROW(eph->sun(e->end() + 86400.0), InputError);
+  }
 }
 
 }  // namespace
