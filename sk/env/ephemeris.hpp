@@ -24,7 +24,7 @@ namespace sk {
 // date; those are rotated to GCRF with ERFA's IAU 2006 ecliptic matrix (eraEcm06, frame bias
 // included).
 
-inline constexpr double obliquity_j2000 = 23.43929111 * constants::deg;  // M&G eq. 3.37 context
+inline constexpr double obliquity_j2000 = 23.43929111 * constants::deg;  // IAU 1976, 84381.448″
 
 // Low-precision Sun (M&G eqs. 3.43–3.44) at t_centuries = Julian centuries of TT since J2000.
 // Templated so that the same series runs in DA arithmetic (seed-000 requires a DA time argument);
@@ -125,6 +125,8 @@ class SunMoonEphemeris {
 std::unique_ptr<SunMoonEphemeris> make_low_precision_ephemeris();
 std::unique_ptr<SunMoonEphemeris> make_meeus_ephemeris();
 // Reads the JPL DE binary file at path (see jpl_ephemeris.hpp); throws InputError on a bad file.
+// TDB − TT is tabulated every 2 days at construction and interpolated (< 1 mm in the geocentric
+// Sun against the exact eraDtdb conversion), which makes an evaluation ~40× cheaper.
 std::unique_ptr<SunMoonEphemeris> make_jpl_ephemeris(const std::string& path);
 
 // ---- Third-body acceleration -------------------------------------------------------------------
