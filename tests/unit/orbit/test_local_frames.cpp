@@ -152,8 +152,9 @@ TEST(LocalFrames, ReproducesSeed003BPlaneCovarianceOfLeoEvent1) {
   // object's own RTN frame, sum, project with R₂b = [u_ξ; u_ζ], u_ξ = v_s×v_p/|·|,
   // u_η = (v_p − v_s)/|·|, u_ζ = u_ξ×u_η. The spec gives C_B = [[7.21757, −0.75798],
   // [−0.75798, 51.92010]]·1e-4 km², ±1e-4 relative; the dataset gives the squared Mahalanobis
-  // distance 0.871655401455392 of b = R₂b (r_p − r_s) (checked to 1e-6 relative, the precision of
-  // the printed C_B being 1e-6).
+  // distance 0.871655401455392 of b = R₂b (r_p − r_s). We get C_B to all printed digits and d_m² to
+  // 3.7e-10 relative; tolerance 1e-8 (the dataset was produced by other code from the same inputs,
+  // so only the printed 15 digits and rounding differ).
   const std::vector<double> ev = read_conjunction_event(1);
   ASSERT_EQ(ev.size(), 32u);
   const Vec3d rp(ev[2], ev[3], ev[4]), vp(ev[5], ev[6], ev[7]);
@@ -171,7 +172,7 @@ TEST(LocalFrames, ReproducesSeed003BPlaneCovarianceOfLeoEvent1) {
   EXPECT_NEAR(CB(0, 1) / -0.75798e-4, 1.0, 1e-4);
   EXPECT_NEAR(CB(1, 1) / 51.92010e-4, 1.0, 1e-4);
   const Eigen::Vector2d b = R2b * (rp - rs);
-  EXPECT_NEAR(b.dot(CB.inverse() * b) / ev[31], 1.0, 1e-6);
+  EXPECT_NEAR(b.dot(CB.inverse() * b) / ev[31], 1.0, 1e-8);
 }
 
 TEST(LocalFrames, RejectsDegenerateStates) {
