@@ -130,6 +130,32 @@ Context::Context(int order, int nvars) : order_(order), nvars_(nvars) {
   for (int k = 0; k < size_; ++k) ++degree_begin_[degree_[k] + 1];
   for (int d = 0; d <= order_; ++d) degree_begin_[d + 1] += degree_begin_[d];
 
+  if (binomial(2 * nvars_, order_) <= double(max_pair_table)) {
+    std::vector<int> hi_rank(size_), lo_rank(size_);
+    for (int h = 0; h < hi_.count; ++h)
+      for (int l = 0; l < lo_.count_upto[order_ - hi_.degree[h]]; ++l) {
+        hi_rank[block_base_[h] + l] = h;
+        lo_rank[block_base_[h] + l] = l;
+      }
+    pair_offset_.resize(size_);
+    std::int64_t total = 0;
+    for (int k = 0; k < size_; ++k) {
+      pair_offset_[k] = total;
+      total += degree_begin_[order_ - degree_[k] + 1];
+    }
+    pair_index_.resize(total);
+    for (int k = 0; k < size_; ++k) {
+      const int ha = hi_rank[k], la = lo_rank[k];
+      const int row_length = degree_begin_[order_ - degree_[k] + 1];
+      int* row = pair_index_.data() + pair_offset_[k];
+      for (int m = 0; m < row_length; ++m) {
+        const int j = by_degree_[m];
+        row[m] = block_base_[hi_.add[hi_.add_offset[ha] + hi_rank[j]]] +
+                 lo_.add[lo_.add_offset[la] + lo_rank[j]];
+      }
+    }
+  }
+
   parent_.assign(size_, -1);
   parent_var_.assign(size_, -1);
   std::vector<int> e(nvars_);

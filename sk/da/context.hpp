@@ -55,12 +55,21 @@ class Context {
   // First coefficient index of the block of high-half monomial h (its low parts follow by rank).
   int block_base(int h) const { return block_base_[h]; }
 
+  // Full table of exponent sums, built when it has at most max_pair_table entries (small algebras
+  // such as 12 variables at order 4, where the two-half kernel's inner loops would be too short):
+  // pair_row(k)[m] = index(k + by_degree()[m]) for m < degree_begin(order - degree(k) + 1).
+  static constexpr std::int64_t max_pair_table = 4'000'000;
+  bool has_pair_table() const { return !pair_offset_.empty(); }
+  const int* pair_row(int k) const { return pair_index_.data() + pair_offset_[k]; }
+
  private:
   int order_, nvars_, n_lo_, n_hi_, size_ = 0, key_bits_ = 0;
   Half lo_, hi_;
   std::vector<int> block_base_;
   std::vector<std::uint8_t> exponents_;
   std::vector<int> degree_, by_degree_, degree_begin_, parent_, parent_var_;
+  std::vector<std::int64_t> pair_offset_;
+  std::vector<int> pair_index_;
 
   void build_half(Half& half, int vars);
   std::uint64_t key(std::span<const std::uint8_t> exps) const;

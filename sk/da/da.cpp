@@ -68,6 +68,30 @@ void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, c
   }
 }
 
+// The same product through the full table of exponent sums (Context::pair_row), for algebras small
+// enough to have one: b is first gathered into degree order so that each row is one long loop.
+void multiply_kernel_pairs(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
+                           int bmin, int bmax, double* r) {
+  const int o = ctx.order();
+  if (amin + bmin > o) return;
+  const std::span<const int> order = ctx.by_degree();
+  const int nb = ctx.degree_begin(std::min(o, bmax) + 1);
+  std::vector<double> b_by_degree(nb);
+  for (int m = 0; m < nb; ++m) b_by_degree[m] = pb[order[m]];
+  const double* __restrict bp = b_by_degree.data();
+  const int jb = ctx.degree_begin(bmin);
+  for (int da = amin; da <= std::min(amax, o - bmin); ++da) {
+    const int je = ctx.degree_begin(std::min(o - da, bmax) + 1);
+    for (int ma = ctx.degree_begin(da); ma < ctx.degree_begin(da + 1); ++ma) {
+      const int k = order[ma];
+      const double c = pa[k];
+      if (c == 0.0) continue;
+      const int* __restrict row = ctx.pair_row(k);
+      for (int m = jb; m < je; ++m) r[row[m]] += c * bp[m];
+    }
+  }
+}
+
 Series series_div(const Series& x, const Series& y) {
   const std::size_t n = x.size();
   Series q(n, 0.0);
@@ -134,6 +158,59 @@ Series trig_series(int n, double a0, bool is_sin, bool hyperbolic) {
 }
 
 }  // namespace
+
+namespace detail {
+namespace {
+
+struct CoefficientCache {
+  static constexpr std::size_t max_bytes = std::size_t(64) << 20;
+  std::vector<std::pair<std::size_t, std::vector<double*>>> free_blocks;  // by block size
+  std::size_t bytes = 0;
+  ~CoefficientCache() {
+    for (auto& [n, blocks] : free_blocks)
+      for (double* p : blocks) ::operator delete(p);
+  }
+  std::vector<double*>& blocks_of(std::size_t n) {
+    for (auto& [size, blocks] : free_blocks)
+      if (size == n) return blocks;
+    free_blocks.emplace_back(n, std::vector<double*>());
+    return free_blocks.back().second;
+  }
+};
+
+CoefficientCache& coefficient_cache() {
+  thread_local CoefficientCache cache;
+  return cache;
+}
+
+}  // namespace
+
+double* allocate_coefficients(std::size_t n) {
+  CoefficientCache& cache = coefficient_cache();
+  std::vector<double*>& blocks = cache.blocks_of(n);
+  if (!blocks.empty()) {
+    double* p = blocks.back();
+    blocks.pop_back();
+    cache.bytes -= n * sizeof(double);
+    return p;
+  }
+  return static_cast<double*>(::operator new(n * sizeof(double)));
+}
+
+void deallocate_coefficients(double* p, std::size_t n) noexcept {
+  CoefficientCache& cache = coefficient_cache();
+  if (cache.bytes + n * sizeof(double) <= CoefficientCache::max_bytes) {
+    try {
+      cache.blocks_of(n).push_back(p);
+      cache.bytes += n * sizeof(double);
+      return;
+    } catch (...) {  // no room to remember the block: give it back
+    }
+  }
+  ::operator delete(p);
+}
+
+}  // namespace detail
 
 // ---------------------------------------------------------------------------------------------
 // Construction and access
@@ -286,7 +363,7 @@ DA operator*(const DA& a, const DA& b) {
   // the other operand instead of many short inner loops.
   const DA& outer = a.max_deg_ <= b.max_deg_ ? a : b;
   const DA& inner = a.max_deg_ <= b.max_deg_ ? b : a;
-  multiply_kernel(*ctx, outer.coeffs_.data(), outer.min_deg_, outer.max_deg_, inner.coeffs_.data(),
+  (ctx->has_pair_table() ? multiply_kernel_pairs : multiply_kernel)(*ctx, outer.coeffs_.data(), outer.min_deg_, outer.max_deg_, inner.coeffs_.data(),
                   inner.min_deg_, inner.max_deg_, r.coeffs_.data());
   const int lo = a.min_deg_ + b.min_deg_;
   if (lo > o)

@@ -18,6 +18,27 @@
 
 namespace sk::da {
 
+namespace detail {
+// Coefficient buffers are recycled through a small per-thread cache of freed blocks (bounded to
+// 64 MiB per thread, released at thread exit). DA arithmetic creates many short-lived temporaries of
+// identical size; without the cache, glibc returns the heap top to the kernel and takes it back
+// again on every few operations, which doubled the cost of a flow expansion (page faults). The
+// cache holds memory only: it changes no result, and each thread has its own.
+double* allocate_coefficients(std::size_t n);
+void deallocate_coefficients(double* p, std::size_t n) noexcept;
+
+template <class T>
+struct CoefficientAllocator {
+  using value_type = T;
+  CoefficientAllocator() = default;
+  template <class U>
+  CoefficientAllocator(const CoefficientAllocator<U>&) {}  // NOLINT: allocator rebinding
+  T* allocate(std::size_t n) { return allocate_coefficients(n); }
+  void deallocate(T* p, std::size_t n) noexcept { deallocate_coefficients(p, n); }
+  friend bool operator==(const CoefficientAllocator&, const CoefficientAllocator&) { return true; }
+};
+}  // namespace detail
+
 // A truncated Taylor polynomial. A default-constructed DA, or one built from a double, is a pure
 // constant that belongs to no algebra yet; it combines with a DA of any context (so generic code can
 // write T x = 0.0 or T(1.5)). Two non-constant operands must share one Context.
@@ -71,7 +92,8 @@ class DA {
 
  private:
   ContextPtr context_;
-  std::vector<double> coeffs_;  // context_->size() entries when context_ is set, else empty
+  // context_->size() entries when context_ is set, else empty
+  std::vector<double, detail::CoefficientAllocator<double>> coeffs_;
   double constant_ = 0.0;       // the value of a pure constant (context_ null)
   int min_deg_ = 0, max_deg_ = 0;
 

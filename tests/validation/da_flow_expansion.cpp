@@ -127,8 +127,8 @@ TEST_F(DaFlowExpansion, ConstantPartEqualsDoublePropagation) {
   const sk::Vec6d reference = propagate(*model_, x0_, kDay, 48, true);
   const Eigen::VectorXd c = sk::da::cons(*map_rk78_);
   // The constant part runs the same operations as the double propagation except that a / b is
-  // a * (1 / b) in DA: one rounding per division, accumulated over 624 evaluations. 1e-6 m (and
-  // 1e-10 m/s) is ~1e3 ulps of a GEO radius.
+  // a * (1 / b) in DA: one rounding per division, accumulated over 624 evaluations (observed:
+  // bit-identical with this model). 1e-6 m (and 1e-10 m/s) is ~1e2 ulps of a GEO radius.
   std::printf("constant part vs double: %.3e m, %.3e m/s\n", (c.head<3>() - reference.head<3>()).norm(),
               (c.tail<3>() - reference.tail<3>()).norm());
   EXPECT_LT((c.head<3>() - reference.head<3>()).norm(), 1e-6);

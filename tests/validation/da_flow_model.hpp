@@ -45,12 +45,17 @@ struct GeoArcModel {
                    a * std::sin(moon_inclination) * sin(u));
   }
 
+  // |x|^-3 as one power series (cheaper in DA than sqrt, product and reciprocal).
+  template <class T>
+  static T inverse_cube(const Vec3<T>& x) {
+    using std::pow;
+    return pow(x.squaredNorm(), -1.5);
+  }
+
   template <class T>
   static Vec3<T> third_body(const Vec3<T>& r, const Vec3<T>& body, double gm) {
-    using std::sqrt;
     const Vec3<T> d = body - r;
-    const T d2 = d.squaredNorm(), b2 = body.squaredNorm();
-    return Vec3<T>(gm * (d / (d2 * sqrt(d2)) - body / (b2 * sqrt(b2))));
+    return Vec3<T>(gm * (d * inverse_cube(d) - body * inverse_cube(body)));
   }
 
   // [v, a] at time t (s from the arc's reference) for y = [r, v] (GCRF-like inertial frame, m, m/s).
@@ -58,7 +63,6 @@ struct GeoArcModel {
   Vec6<T> derivative(const T& t, const Vec6<T>& y) const {
     using std::cos;
     using std::sin;
-    using std::sqrt;
     const Vec3<T> r = y.template head<3>();
     const T theta = theta0 + constants::earth_rotation_rate * t;
     const T c = cos(theta), s = sin(theta);
@@ -69,9 +73,8 @@ struct GeoArcModel {
     a += third_body(r, r_sun, constants::gm_sun);
     a += third_body(r, moon(t), constants::gm_moon);
     const Vec3<T> from_sun = r - r_sun;
-    const T d2 = from_sun.squaredNorm();
     const double au2 = constants::astronomical_unit * constants::astronomical_unit;
-    a += (constants::solar_pressure_1au * cr_area_over_mass * au2) * from_sun / (d2 * sqrt(d2));
+    a += ((constants::solar_pressure_1au * cr_area_over_mass * au2) * inverse_cube(from_sun)) * from_sun;
     Vec6<T> dy;
     dy << y.template tail<3>(), a;
     return dy;

@@ -1,0 +1,49 @@
+// DA flow expansion of a one-day GEO arc (issue #3 target: under 1 s): 12 DA variables at order 4,
+// the 6 initial-state deviations plus 6 parameters of a control acceleration u(t) = p_0..2 +
+// (t / T) p_3..5 (inertial, m/s^2), the shape of the seed-000 TPBVP algebra (6 state + 6 costate
+// variables). Force model: EGM96 3x3, Sun, Moon, SRP (tests/validation/da_flow_model.hpp),
+// 48 fixed RKF7(8) steps of 30 min (the step the validation test shows converged), 625 evaluations.
+// Not included: the costate equations themselves (they belong to the DA planner in sk/geo).
+#include <benchmark/benchmark.h>
+
+#include "sk/da/map.hpp"
+#include "sk/propagate/runge_kutta.hpp"
+#include "tests/validation/da_flow_model.hpp"
+
+namespace {
+
+using sk::da::DA;
+using State = sk::Vec6<DA>;
+
+sk::da::DAVector one_day_map(const sk::da_flow::GeoArcModel& model, const sk::da::ContextPtr& ctx,
+                             int steps) {
+  const sk::Vec6d x0 = sk::da_flow::geo_state(60.0 * sk::constants::deg);
+  State y;
+  for (int i = 0; i < 6; ++i) y[i] = DA::variable(ctx, i, x0[i]);
+  sk::Vec3<DA> p0, p1;
+  for (int i = 0; i < 3; ++i) {
+    p0[i] = DA::variable(ctx, 6 + i);
+    p1[i] = DA::variable(ctx, 9 + i);
+  }
+  const double span = 86400.0, h = span / steps;
+  auto f = [&](double t, const State& x) {
+    State dx = model.derivative(DA(t), x);
+    dx.tail<3>() += p0 + (t / span) * p1;
+    return dx;
+  };
+  for (int i = 0; i < steps; ++i) y = sk::propagate::rkf78_step(f, i * h, y, h);
+  return sk::da::DAVector(y);
+}
+
+void GeoOneDayOrder4Vars12(benchmark::State& state) {
+  const sk::da_flow::GeoArcModel model;
+  const auto ctx = sk::da::make_context(4, 12);
+  for (auto _ : state) {
+    const sk::da::DAVector map = one_day_map(model, ctx, 48);
+    benchmark::DoNotOptimize(map[0].coefficients().data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(GeoOneDayOrder4Vars12)->Unit(benchmark::kMillisecond)->Iterations(3);
