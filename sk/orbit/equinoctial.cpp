@@ -20,7 +20,7 @@ constexpr double max_tan_half_inclination = 1e8;
 void check_retrograde_factor(int retrograde_factor) {
   if (retrograde_factor != 1 && retrograde_factor != -1) {
     throw_input_error("retrograde_factor",
-                     "must be +1 or -1, got " + std::to_string(retrograde_factor));
+                      "must be +1 or -1, got " + std::to_string(retrograde_factor));
   }
 }
 
@@ -96,8 +96,7 @@ Equinoctial cartesian_to_equinoctial(const CartesianState<double>& s, double mu,
   }
   const double inv_a = 2.0 / radius - v2 / mu;
   if (!(inv_a * radius > 1e-12)) {
-    throw_input_error("velocity",
-                     "equinoctial elements need an elliptic orbit (negative energy)");
+    throw_input_error("velocity", "equinoctial elements need an elliptic orbit (negative energy)");
   }
   const Vec3d w = h_vec.normalized();
   // 1 + I w_z without cancellation when I w_z < 0: (1 + x)(1 − x) = w_x² + w_y² for a unit w.
@@ -136,7 +135,8 @@ Equinoctial keplerian_to_equinoctial(const Keplerian& k, int retrograde_factor) 
   const double I = retrograde_factor;
   const double lon_periapsis = k.argp + I * k.raan;
   // tan^I(i/2); for I = −1, cot(i/2) = tan((π − i)/2) stays accurate near i = π.
-  const double t = retrograde_factor == 1 ? std::tan(0.5 * k.i) : std::tan(0.5 * (constants::pi - k.i));
+  const double t =
+      retrograde_factor == 1 ? std::tan(0.5 * k.i) : std::tan(0.5 * (constants::pi - k.i));
   check_not_singular(t, retrograde_factor);
   Equinoctial eq;
   eq.retrograde_factor = retrograde_factor;

@@ -1,7 +1,7 @@
-// Equinoctial elements (a, h, k, p, q, λ) ↔ Cartesian state and ↔ Keplerian elements, elliptic orbits
-// (Broucke & Cefola, Celest. Mech. 5:303, 1972; Danielson et al., "Semianalytic Satellite Theory",
-// NASA CR-1995-2, §2.1.1 and §3.1). Non-singular at e = 0 and, for retrograde factor I = +1, at i = 0;
-// I = −1 moves the singularity from i = π to i = 0. Double precision only.
+// Equinoctial elements (a, h, k, p, q, λ) ↔ Cartesian state and ↔ Keplerian elements, elliptic
+// orbits (Broucke & Cefola, Celest. Mech. 5:303, 1972; Danielson et al., "Semianalytic Satellite
+// Theory", NASA CR-1995-2, §2.1.1 and §3.1). Non-singular at e = 0 and, for retrograde factor I =
+// +1, at i = 0; I = −1 moves the singularity from i = π to i = 0. Double precision only.
 #pragma once
 
 #include "sk/core/constants.hpp"

@@ -28,9 +28,9 @@ double mean_from_eccentric(double E, double e) { return (1.0 - e) * E + e * e_mi
 
 double eccentric_from_mean(double mean_anomaly, double e) {
   if (!(e >= 0.0 && e < 1.0)) {
-    throw_input_error("eccentricity",
-                     "Kepler's equation for elliptic orbits needs 0 <= e < 1, got " +
-                         std::to_string(e));
+    throw_input_error(
+        "eccentricity",
+        "Kepler's equation for elliptic orbits needs 0 <= e < 1, got " + std::to_string(e));
   }
   check_finite(mean_anomaly, "mean anomaly");
   if (e == 0.0) return mean_anomaly;

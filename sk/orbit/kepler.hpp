@@ -19,8 +19,7 @@ T eccentric_from_true(const T& true_anomaly, const T& e) {
   using std::sin;
   using std::sqrt;
   const T beta = e / (1.0 + sqrt(1.0 - e * e));
-  return true_anomaly -
-         2.0 * atan(beta * sin(true_anomaly) / (1.0 + beta * cos(true_anomaly)));
+  return true_anomaly - 2.0 * atan(beta * sin(true_anomaly) / (1.0 + beta * cos(true_anomaly)));
 }
 
 // ν from the eccentric anomaly E (same revolution), elliptic: 0 ≤ e < 1.

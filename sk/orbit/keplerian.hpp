@@ -37,15 +37,14 @@ CartesianState<T> keplerian_to_cartesian(const KeplerianElements<T>& k,
   }
   if ((e0 < 1.0 && !(a0 > 0.0)) || (e0 > 1.0 && !(a0 < 0.0))) {
     throw_input_error("semi_major_axis",
-                     "a must be > 0 for e < 1 and < 0 for e > 1, got a = " + std::to_string(a0));
+                      "a must be > 0 for e < 1 and < 0 for e > 1, got a = " + std::to_string(a0));
   }
   const T p = k.a * (1.0 - k.e * k.e);
   const T cos_nu = cos(k.true_anomaly);
   const T sin_nu = sin(k.true_anomaly);
   const T one_plus_ecos = 1.0 + k.e * cos_nu;
   if (!(constant_part(one_plus_ecos) > 0.0)) {
-    throw_input_error("true_anomaly",
-                     "true anomaly beyond the asymptote of the hyperbolic orbit");
+    throw_input_error("true_anomaly", "true anomaly beyond the asymptote of the hyperbolic orbit");
   }
   const T radius = p / one_plus_ecos;
 

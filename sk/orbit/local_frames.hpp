@@ -1,7 +1,8 @@
 // Local orbital frames of a reference orbit and the transformation of states and 6×6 covariances
 // between them and the inertial frame. RTN (seed-002 §2.1; CCSDS RTN = Orekit QSW): R = r/|r|,
 // N = (r×v)/|r×v|, T = N×R. LVLH in the CCSDS convention (Orekit LVLH_CCSDS): z = −R (nadir),
-// y = −N, x = y×z = T. (Orekit's plain "LVLH" has the axes of RTN and is served by the RTN functions.)
+// y = −N, x = y×z = T. (Orekit's plain "LVLH" has the axes of RTN and is served by the RTN
+// functions.)
 #pragma once
 
 #include "sk/orbit/states.hpp"

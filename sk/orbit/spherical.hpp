@@ -21,8 +21,8 @@ SphericalState<T> ecef_to_spherical(const CartesianState<T>& s) {
   const T x = s.r(0), y = s.r(1), z = s.r(2);
   const T rho2 = x * x + y * y;
   if (!(constant_part(rho2) > 0.0) || !std::isfinite(constant_part(rho2))) {
-    throw_input_error("position",
-                     "spherical coordinates undefined on the polar axis or for a non-finite state");
+    throw_input_error(
+        "position", "spherical coordinates undefined on the polar axis or for a non-finite state");
   }
   const T rho = sqrt(rho2);
   const T r2 = rho2 + z * z;

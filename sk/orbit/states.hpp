@@ -31,14 +31,14 @@ struct KeplerianElements {
 };
 using Keplerian = KeplerianElements<double>;
 
-// Equinoctial elements (Broucke & Cefola 1972; Danielson et al. 1995 §2.1.1), with retrograde factor
-// I = +1 (singular only at i = π) or I = −1 (singular only at i = 0):
+// Equinoctial elements (Broucke & Cefola 1972; Danielson et al. 1995 §2.1.1), with retrograde
+// factor I = +1 (singular only at i = π) or I = −1 (singular only at i = 0):
 //   h = e sin(ω + IΩ),  k = e cos(ω + IΩ),
 //   p = tan^I(i/2) sin Ω,  q = tan^I(i/2) cos Ω,
 //   λ = M + ω + IΩ  (mean longitude).
 // Elliptic orbits only.
 struct Equinoctial {
-  double a = 0.0;               // semi-major axis, m
+  double a = 0.0;  // semi-major axis, m
   double h = 0.0;
   double k = 0.0;
   double p = 0.0;

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "sk/core/error.hpp"
-#include "sk/orbit/errors.hpp"
 #include "sk/orbit/equinoctial.hpp"
+#include "sk/orbit/errors.hpp"
 #include "sk/orbit/scalar.hpp"
 
 namespace sk::orbit {
@@ -19,9 +19,8 @@ double geostationary_radius(double mu, double omega) {
   return std::cbrt(mu / (omega * omega));
 }
 
-SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
-                                             double slot_longitude, double sidereal_angle,
-                                             double mu, double n_geo) {
+SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s, double slot_longitude,
+                                             double sidereal_angle, double mu, double n_geo) {
   check_finite(slot_longitude, "slot longitude");
   check_finite(sidereal_angle, "sidereal angle");
   const Equinoctial eq = cartesian_to_equinoctial(s, mu, 1);
@@ -29,7 +28,8 @@ SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
   x.dn = std::sqrt(mu / (eq.a * eq.a * eq.a)) - n_geo;
   x.ex = eq.k;
   x.ey = eq.h;
-  // (i_x, i_y) = i (cos Ω, sin Ω) = (q, p) · i / tan(i/2), with i / tan(i/2) = 2 atan(t)/t, t = tan(i/2).
+  // (i_x, i_y) = i (cos Ω, sin Ω) = (q, p) · i / tan(i/2), with i / tan(i/2) = 2 atan(t)/t, t =
+  // tan(i/2).
   const double t = std::hypot(eq.p, eq.q);
   const double i_over_t = t < 1e-8 ? 2.0 * (1.0 - t * t / 3.0) : 2.0 * std::atan(t) / t;
   x.ix = eq.q * i_over_t;
@@ -38,9 +38,8 @@ SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
   return x;
 }
 
-CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x,
-                                                double slot_longitude, double sidereal_angle,
-                                                double mu, double n_geo) {
+CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x, double slot_longitude,
+                                                double sidereal_angle, double mu, double n_geo) {
   check_finite_all(to_vector(x), "synchronous elements");
   check_finite(slot_longitude, "slot longitude");
   check_finite(sidereal_angle, "sidereal angle");
@@ -70,15 +69,13 @@ double gmst82_ut1_equals_utc(const Epoch& epoch) {
   return eraGmst82(jd1, jd2);
 }
 
-SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
-                                             double slot_longitude, const Epoch& epoch,
-                                             double mu, double n_geo) {
+SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s, double slot_longitude,
+                                             const Epoch& epoch, double mu, double n_geo) {
   return cartesian_to_synchronous(s, slot_longitude, gmst82_ut1_equals_utc(epoch), mu, n_geo);
 }
 
-CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x,
-                                                double slot_longitude, const Epoch& epoch,
-                                                double mu, double n_geo) {
+CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x, double slot_longitude,
+                                                const Epoch& epoch, double mu, double n_geo) {
   return synchronous_to_cartesian(x, slot_longitude, gmst82_ut1_equals_utc(epoch), mu, n_geo);
 }
 

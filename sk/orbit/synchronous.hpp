@@ -1,8 +1,9 @@
 // GEO synchronous elements (Δn, e_x, e_y, i_x, i_y, ΔL) relative to a longitude slot, seed-002 §2.3
 // eq. 2.6 (Gazzino-style set used by the thesis's MPC planner), ↔ inertial Cartesian state. The
-// inertial frame is the one whose Greenwich sidereal angle θ(t) the caller passes (the GEO literature
-// uses true-of-date axes with GAST). Computed through equinoctial elements with I = +1, so e = 0 and
-// i = 0 are regular; i = π is not representable (i_x, i_y lose the node direction there).
+// inertial frame is the one whose Greenwich sidereal angle θ(t) the caller passes (the GEO
+// literature uses true-of-date axes with GAST). Computed through equinoctial elements with I = +1,
+// so e = 0 and i = 0 are regular; i = π is not representable (i_x, i_y lose the node direction
+// there).
 #pragma once
 
 #include "sk/core/constants.hpp"
@@ -17,13 +18,12 @@ double geostationary_radius(double mu = constants::gm_earth,
 
 // slot_longitude: east longitude of the slot centre, rad; sidereal_angle: θ(t) of the state's
 // inertial frame at the state's epoch, rad. n_geo is the mean motion that defines Δn = 0.
-SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
-                                             double slot_longitude, double sidereal_angle,
-                                             double mu = constants::gm_earth,
+SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s, double slot_longitude,
+                                             double sidereal_angle, double mu = constants::gm_earth,
                                              double n_geo = constants::earth_sidereal_rate);
 
-CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x,
-                                                double slot_longitude, double sidereal_angle,
+CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x, double slot_longitude,
+                                                double sidereal_angle,
                                                 double mu = constants::gm_earth,
                                                 double n_geo = constants::earth_sidereal_rate);
 
@@ -33,13 +33,11 @@ double gmst82_ut1_equals_utc(const Epoch& epoch);
 
 // Convenience overloads: θ(t) = gmst82_ut1_equals_utc(epoch). Callers that need GAST/TOD or real
 // UT1 pass the sidereal angle explicitly instead.
-SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s,
-                                             double slot_longitude, const Epoch& epoch,
-                                             double mu = constants::gm_earth,
+SynchronousElements cartesian_to_synchronous(const CartesianState<double>& s, double slot_longitude,
+                                             const Epoch& epoch, double mu = constants::gm_earth,
                                              double n_geo = constants::earth_sidereal_rate);
-CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x,
-                                                double slot_longitude, const Epoch& epoch,
-                                                double mu = constants::gm_earth,
+CartesianState<double> synchronous_to_cartesian(const SynchronousElements& x, double slot_longitude,
+                                                const Epoch& epoch, double mu = constants::gm_earth,
                                                 double n_geo = constants::earth_sidereal_rate);
 
 }  // namespace sk::orbit

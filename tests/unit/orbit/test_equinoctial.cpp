@@ -37,8 +37,8 @@ Keplerian random_orbit(std::mt19937_64& rng, double i_min, double i_max) {
 TEST(Equinoctial, CartesianAgreesWithTheKeplerianPath) {
   // Keplerian → equinoctial (definitions) → Cartesian (f̂ĝŵ frame, eccentric longitude) against
   // Keplerian → Cartesian (perifocal rotation): two independent formula sets. Both are accurate to
-  // a few ulps except for the true→mean→eccentric anomaly chain, conditioned by 1/(1−e): 32 eps/(1−e)
-  // relative.
+  // a few ulps except for the true→mean→eccentric anomaly chain, conditioned by 1/(1−e): 32
+  // eps/(1−e) relative.
   std::mt19937_64 rng(7);
   for (int I : {1, -1}) {
     for (int n = 0; n < 1000; ++n) {
@@ -61,7 +61,8 @@ TEST(Equinoctial, FromCartesianMatchesTheDefinitions) {
     for (int n = 0; n < 1000; ++n) {
       Keplerian k = random_orbit(rng, 0.05, pi - 0.05);
       k.e = std::max(k.e, 0.01);
-      const Equinoctial eq = cartesian_to_equinoctial(keplerian_to_cartesian(k), sk::constants::gm_earth, I);
+      const Equinoctial eq =
+          cartesian_to_equinoctial(keplerian_to_cartesian(k), sk::constants::gm_earth, I);
       const double lon_peri = k.argp + I * k.raan;
       const double t = I == 1 ? std::tan(k.i / 2) : 1.0 / std::tan(k.i / 2);
       ASSERT_NEAR(eq.a / k.a, 1.0, 16 * eps / (1 - k.e));
@@ -69,8 +70,8 @@ TEST(Equinoctial, FromCartesianMatchesTheDefinitions) {
       ASSERT_NEAR(eq.k, k.e * std::cos(lon_peri), 1e-14);
       ASSERT_NEAR(eq.p, t * std::sin(k.raan), 1e-14 * (1 + t));
       ASSERT_NEAR(eq.q, t * std::cos(k.raan), 1e-14 * (1 + t));
-      ASSERT_NEAR(angle_diff(eq.mean_longitude, mean_from_true(k.true_anomaly, k.e) + lon_peri), 0.0,
-                  1e-12);
+      ASSERT_NEAR(angle_diff(eq.mean_longitude, mean_from_true(k.true_anomaly, k.e) + lon_peri),
+                  0.0, 1e-12);
     }
   }
 }

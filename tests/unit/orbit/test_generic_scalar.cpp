@@ -1,5 +1,5 @@
-// The templated formulas with a non-double scalar: a minimal forward-mode dual number (value and one
-// derivative) stands in for the DA type and checks (a) that the templates compile with a custom
+// The templated formulas with a non-double scalar: a minimal forward-mode dual number (value and
+// one derivative) stands in for the DA type and checks (a) that the templates compile with a custom
 // scalar found by ADL, with constant_part() for the branches, and (b) that their derivatives match
 // analytic ones: ∂r/∂a = r/a, ∂v/∂a = −v/(2a), ∂r/∂ν = v r²/h (Kepler geometry), ∂a/∂|v| =
 // 2a²|v|/μ (vis-viva), d(r, λ, φ)/dt = (ṙ, λ̇, φ̇), and identity for elements → Cartesian → elements.
@@ -21,7 +21,9 @@ struct Dual {
   Dual& operator+=(const Dual& o) { return *this = Dual(v + o.v, d + o.d); }
   Dual& operator-=(const Dual& o) { return *this = Dual(v - o.v, d - o.d); }
   Dual& operator*=(const Dual& o) { return *this = Dual(v * o.v, d * o.v + v * o.d); }
-  Dual& operator/=(const Dual& o) { return *this = Dual(v / o.v, (d * o.v - v * o.d) / (o.v * o.v)); }
+  Dual& operator/=(const Dual& o) {
+    return *this = Dual(v / o.v, (d * o.v - v * o.d) / (o.v * o.v));
+  }
 };
 inline Dual operator+(Dual a, const Dual& b) { return a += b; }
 inline Dual operator-(Dual a, const Dual& b) { return a -= b; }
@@ -50,8 +52,15 @@ struct NumTraits<dual_test::Dual> : NumTraits<double> {
   using NonInteger = dual_test::Dual;
   using Nested = dual_test::Dual;
   using Literal = double;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2,
-         AddCost = 2, MulCost = 4 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 2,
+    MulCost = 4
+  };
 };
 }  // namespace Eigen
 
@@ -97,13 +106,15 @@ TEST(GenericScalar, ElementsToCartesianToElementsHasIdentityJacobian) {
   // Chain rule through both templates: ∂(elements)/∂(elements) = I to 1e-11 in the elements' units
   // (observed ≤ 1e-15; the products |∂x/∂e| · |∂e/∂x| inside reach ~1e4).
   for (int which = 0; which < 6; ++which) {
-    const KeplerianElements<Dual> back = cartesian_to_keplerian(keplerian_to_cartesian(seeded(which), mu), mu);
+    const KeplerianElements<Dual> back =
+        cartesian_to_keplerian(keplerian_to_cartesian(seeded(which), mu), mu);
     const Dual out[6] = {back.a, back.e, back.i, back.raan, back.argp, back.true_anomaly};
     for (int k = 0; k < 6; ++k) {
       const double expected = k == which ? 1.0 : 0.0;
       // Units of ∂(element k)/∂(element which): metres for a, 1 for e and the angles.
       const double scale = (k == 0 ? base.a : 1.0) / (which == 0 ? base.a : 1.0);
-      EXPECT_NEAR(out[k].d, expected, 1e-11 * scale) << "d element " << k << " / d element " << which;
+      EXPECT_NEAR(out[k].d, expected, 1e-11 * scale)
+          << "d element " << k << " / d element " << which;
     }
   }
 }

@@ -1,4 +1,5 @@
-// Kepler's equation and anomaly conversions. Truth: M = E − e sin E evaluated in quadruple precision
+// Kepler's equation and anomaly conversions. Truth: M = E − e sin E evaluated in quadruple
+// precision
 // (__float128, sine by its own Taylor series, independent of the code under test), and the textbook
 // cos/sin relations between true and eccentric anomaly.
 #include <gtest/gtest.h>
@@ -104,8 +105,8 @@ TEST(KeplerEquation, GenericNewtonRefinementConvergesToTheRoot) {
     for (double E : {0.1, 1.0, 2.5}) {
       const quad Mq = quad(E) - quad(e) * quad_sin(quad(E));
       const double M = static_cast<double>(Mq);
-      const double E_star = static_cast<double>(
-          quad(E) + (quad(M) - Mq) / (1 - quad(e) * quad_cos(quad(E))));
+      const double E_star =
+          static_cast<double>(quad(E) + (quad(M) - Mq) / (1 - quad(e) * quad_cos(quad(E))));
       const double refined = eccentric_from_mean_refine(M, e, E + 0.01, 6);
       EXPECT_NEAR(refined, E_star, 4.0 * eps * E_star);
     }

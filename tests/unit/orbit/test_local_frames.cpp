@@ -35,8 +35,8 @@ TEST(LocalFrames, RtnAxesMatchTheKeplerianGeometry) {
   const double cO = std::cos(k.raan), sO = std::sin(k.raan), ci = std::cos(k.i), si = std::sin(k.i);
   const Vec3d R(cO * std::cos(u) - sO * std::sin(u) * ci, sO * std::cos(u) + cO * std::sin(u) * ci,
                 std::sin(u) * si);
-  const Vec3d T(-cO * std::sin(u) - sO * std::cos(u) * ci, -sO * std::sin(u) + cO * std::cos(u) * ci,
-                std::cos(u) * si);
+  const Vec3d T(-cO * std::sin(u) - sO * std::cos(u) * ci,
+                -sO * std::sin(u) + cO * std::cos(u) * ci, std::cos(u) * si);
   const Vec3d N(sO * si, -cO * si, ci);
   const Mat3d M = rtn_rotation(s.r, s.v);
   EXPECT_LT((M.row(0).transpose() - R).norm(), 16 * eps);
@@ -78,8 +78,10 @@ TEST(LocalFrames, RotatingRelativeVelocityIsTheDerivativeOfRelativePosition) {
   };
   const double h = 2.0;
   for (double t : {0.0, 1000.0, 4000.0}) {
-    const Vec3d rate = (8 * (rho(t + h) - rho(t - h)) - (rho(t + 2 * h) - rho(t - 2 * h))) / (12 * h);
-    const CartesianState<double> rel = relative_state_rtn(kepler_state(chief, t), kepler_state(deputy, t));
+    const Vec3d rate =
+        (8 * (rho(t + h) - rho(t - h)) - (rho(t + 2 * h) - rho(t - 2 * h))) / (12 * h);
+    const CartesianState<double> rel =
+        relative_state_rtn(kepler_state(chief, t), kepler_state(deputy, t));
     EXPECT_LT((rel.v - rate).norm(), 1e-8) << "t = " << t;
     // The inverse gives back the deputy's inertial state (1e-15 relative of the absolute state).
     const CartesianState<double> back = state_from_relative_rtn(kepler_state(chief, t), rel);
@@ -104,13 +106,15 @@ TEST(LocalFrames, JacobiansInvertAndCovarianceRoundTrips) {
     const Mat6d Jinv = rtn_to_inertial_jacobian(s.r, s.v, mode);
     EXPECT_LT((J * Jinv - Mat6d::Identity()).norm(), 32 * eps);
     const Mat6d JL = inertial_to_lvlh_jacobian(s.r, s.v, mode);
-    EXPECT_LT((JL * lvlh_to_inertial_jacobian(s.r, s.v, mode) - Mat6d::Identity()).norm(), 32 * eps);
+    EXPECT_LT((JL * lvlh_to_inertial_jacobian(s.r, s.v, mode) - Mat6d::Identity()).norm(),
+              32 * eps);
     // A covariance with σ = 1 km / 1 m/s and correlations; round trip 1e-14 relative.
     Mat6d A = Mat6d::Zero();
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j <= i; ++j) A(i, j) = (i < 3 ? 1e3 : 1.0) * (0.3 + 0.1 * (i + j));
     const Mat6d C = A * A.transpose();
-    const Mat6d C_back = inertial_covariance_to_rtn(rtn_covariance_to_inertial(C, s.r, s.v, mode), s.r, s.v, mode);
+    const Mat6d C_back =
+        inertial_covariance_to_rtn(rtn_covariance_to_inertial(C, s.r, s.v, mode), s.r, s.v, mode);
     EXPECT_LT((C_back - C).norm(), 1e-14 * C.norm());
     const Mat6d C_lvlh =
         inertial_covariance_to_lvlh(lvlh_covariance_to_inertial(C, s.r, s.v, mode), s.r, s.v, mode);

@@ -82,7 +82,8 @@ TEST(RelativeMotion, Eq2_43MatchesSphericalDifferences) {
     const SynchronousElements delta = separation(scale);
     const SphericalState<double> ql =
         ecef_to_spherical(synchronous_to_cartesian(SynchronousElements{}, slot, theta));
-    const SphericalState<double> qf = ecef_to_spherical(synchronous_to_cartesian(delta, slot, theta));
+    const SphericalState<double> qf =
+        ecef_to_spherical(synchronous_to_cartesian(delta, slot, theta));
     const double a = geostationary_radius();
     Vec6d full;
     full << qf.r - ql.r, a * std::remainder(qf.lon - ql.lon, 2 * c::pi), a * (qf.lat - ql.lat),

@@ -9,8 +9,8 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
-#include "sk/orbit/keplerian.hpp"
 #include "sk/orbit/kepler.hpp"
+#include "sk/orbit/keplerian.hpp"
 #include "sk/orbit/spherical.hpp"
 #include "sk/orbit/synchronous.hpp"
 

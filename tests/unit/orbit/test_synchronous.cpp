@@ -2,8 +2,8 @@
 // has all elements zero; for a general near-GEO orbit the elements equal their definitions
 // evaluated on the classical elements (independent path through keplerian.hpp); round trips;
 // the seed-002 value a_geo ≈ 42164.17 km and the seed-000 GMST value at 2023-01-01 00:00 UT1.
-#include <gtest/gtest.h>
 #include <erfa.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
@@ -53,7 +53,8 @@ TEST(Synchronous, PerfectGeostationaryOrbitAtTheSlotIsZero) {
       EXPECT_NEAR(x.iy, 0.0, 16 * eps);
       EXPECT_NEAR(x.dL, 0.0, 16 * eps * 8);  // α up to 8 rad: its rounding is eps·|α|
       // And the inverse of the zero state is that orbit.
-      const CartesianState<double> s0 = synchronous_to_cartesian(SynchronousElements{}, slot, theta);
+      const CartesianState<double> s0 =
+          synchronous_to_cartesian(SynchronousElements{}, slot, theta);
       EXPECT_LT((s0.r - s.r).norm(), 16 * eps * 8 * a);
       EXPECT_LT((s0.v - s.v).norm(), 16 * eps * 8 * s.v.norm());
     }
@@ -63,10 +64,10 @@ TEST(Synchronous, PerfectGeostationaryOrbitAtTheSlotIsZero) {
 TEST(Synchronous, MatchesDefinitionsOnClassicalElements) {
   // Near-GEO orbits (e ≤ 1e-2, i ≤ 0.1 rad), slot 19.2°: Δn = √(μ/a³) − n_geo, e_x = e cos(ω+Ω),
   // e_y = e sin(ω+Ω), i_x = i cos Ω, i_y = i sin Ω, ΔL = Ω + ω + M − α. The classical path loses
-  // ω and Ω individually to eps/e and eps/i, but only the vectors e(cos ϖ, sin ϖ) and i(cos Ω, sin Ω)
-  // enter here. e_x, e_y: 16 eps absolute (the e vector is (v² − μ/r) r/μ − (r·v) v/μ, a difference
-  // of O(1) terms, so it carries a few eps absolute); i_x, i_y 1e-15; ΔL 1e-13 rad; Δn 1e-18 rad/s
-  // (a relative 1e-15 · 1.5 n).
+  // ω and Ω individually to eps/e and eps/i, but only the vectors e(cos ϖ, sin ϖ) and i(cos Ω, sin
+  // Ω) enter here. e_x, e_y: 16 eps absolute (the e vector is (v² − μ/r) r/μ − (r·v) v/μ, a
+  // difference of O(1) terms, so it carries a few eps absolute); i_x, i_y 1e-15; ΔL 1e-13 rad; Δn
+  // 1e-18 rad/s (a relative 1e-15 · 1.5 n).
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const double slot = 19.2 * c::deg, theta = 2.5;
@@ -85,8 +86,8 @@ TEST(Synchronous, MatchesDefinitionsOnClassicalElements) {
     ASSERT_NEAR(x.ey, k.e * std::sin(lon_peri), 16 * eps);
     ASSERT_NEAR(x.ix, k.i * std::cos(k.raan), 1e-15);
     ASSERT_NEAR(x.iy, k.i * std::sin(k.raan), 1e-15);
-    ASSERT_NEAR(angle_diff(x.dL, lon_peri + mean_from_true(k.true_anomaly, k.e) - slot - theta), 0.0,
-                1e-13);
+    ASSERT_NEAR(angle_diff(x.dL, lon_peri + mean_from_true(k.true_anomaly, k.e) - slot - theta),
+                0.0, 1e-13);
     ASSERT_GT(x.dL, -pi);
     ASSERT_LE(x.dL, pi);
   }
@@ -100,8 +101,8 @@ TEST(Synchronous, RoundTripsAtMachinePrecisionIncludingZeroEAndI) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const double slot = -30.0 * c::deg, theta = 4.0;
   for (int n = 0; n < 1000; ++n) {
-    SynchronousElements x{1e-7 * U(rng), 1e-3 * U(rng), 1e-3 * U(rng), 0.02 * U(rng), 0.02 * U(rng),
-                          pi * U(rng)};
+    SynchronousElements x{1e-7 * U(rng), 1e-3 * U(rng), 1e-3 * U(rng),
+                          0.02 * U(rng), 0.02 * U(rng), pi * U(rng)};
     if (n % 4 == 1) x.ex = x.ey = 0.0;  // circular
     if (n % 4 == 2) x.ix = x.iy = 0.0;  // equatorial
     if (n % 4 == 3) x.ex = x.ey = x.ix = x.iy = 0.0;
@@ -143,8 +144,7 @@ TEST(Synchronous, RejectsUnrepresentableInput) {
                sk::InputError);  // i > π
   EXPECT_THROW(synchronous_to_cartesian(SynchronousElements{std::nan(""), 0, 0, 0, 0, 0}, 0.0, 0.0),
                sk::NumericalError);
-  const CartesianState<double> hyper =
-      keplerian_to_cartesian(Keplerian{-4.2e7, 1.2, 0.1, 0, 0, 0});
+  const CartesianState<double> hyper = keplerian_to_cartesian(Keplerian{-4.2e7, 1.2, 0.1, 0, 0, 0});
   EXPECT_THROW(cartesian_to_synchronous(hyper, 0.0, 0.0), sk::InputError);
 }
 
