@@ -32,6 +32,10 @@ CartesianState<T> keplerian_to_cartesian(const KeplerianElements<T>& k,
   if (!(e0 >= 0.0) || !std::isfinite(a0) || !std::isfinite(e0)) {
     throw_input_error("eccentricity", "Keplerian elements need a finite a and e >= 0");
   }
+  if (!std::isfinite(constant_part(k.i)) || !std::isfinite(constant_part(k.raan)) ||
+      !std::isfinite(constant_part(k.argp)) || !std::isfinite(constant_part(k.true_anomaly))) {
+    throw_input_error("angles", "Keplerian angles must be finite");
+  }
   if (std::abs(e0 - 1.0) < 1e-12) {
     throw_input_error("eccentricity", "parabolic orbits (e = 1) are not supported");
   }

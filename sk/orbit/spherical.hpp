@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 
 #include "sk/core/error.hpp"
 #include "sk/orbit/errors.hpp"
@@ -24,6 +25,10 @@ SphericalState<T> ecef_to_spherical(const CartesianState<T>& s) {
     throw_input_error(
         "position", "spherical coordinates undefined on the polar axis or for a non-finite state");
   }
+  if (!std::isfinite(constant_part(z)) || !std::isfinite(constant_part(s.v(0))) ||
+      !std::isfinite(constant_part(s.v(1))) || !std::isfinite(constant_part(s.v(2)))) {
+    throw_input_error("velocity", "Earth-fixed state must be finite");
+  }
   const T rho = sqrt(rho2);
   const T r2 = rho2 + z * z;
   SphericalState<T> out;
@@ -41,6 +46,11 @@ template <class T>
 CartesianState<T> spherical_to_ecef(const SphericalState<T>& q) {
   using std::cos;
   using std::sin;
+  for (const T* x : {&q.r, &q.lon, &q.lat, &q.r_dot, &q.lon_dot, &q.lat_dot}) {
+    if (!std::isfinite(constant_part(*x))) {
+      throw_input_error("spherical", "spherical state must be finite");
+    }
+  }
   const T cl = cos(q.lon), sl = sin(q.lon);
   const T cp = cos(q.lat), sp = sin(q.lat);
   Vec3<T> up, east, north;

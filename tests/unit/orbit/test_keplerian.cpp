@@ -185,6 +185,8 @@ TEST(Keplerian, RejectsParabolicAndInconsistentInput) {
   EXPECT_THROW(keplerian_to_cartesian(beyond_asymptote), sk::InputError);
   Keplerian nan_e{7e6, std::nan(""), 0.1, 0, 0, 0};
   EXPECT_THROW(keplerian_to_cartesian(nan_e), sk::InputError);
+  Keplerian nan_angle{7e6, 0.1, 0.1, 0, std::nan(""), 0};
+  EXPECT_THROW(keplerian_to_cartesian(nan_angle), sk::InputError);
 
   const double mu = sk::constants::gm_earth;
   CartesianState<double> escape;

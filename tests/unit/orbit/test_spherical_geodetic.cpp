@@ -97,11 +97,19 @@ TEST(Spherical, RoundTripAtMachinePrecision) {
   }
 }
 
-TEST(Spherical, RejectsThePolarAxis) {
+TEST(Spherical, RejectsThePolarAxisAndNaN) {
   CartesianState<double> pole;
   pole.r = Vec3d(0, 0, 7e6);
   pole.v = Vec3d(1, 0, 0);
   EXPECT_THROW(ecef_to_spherical(pole), sk::InputError);
+  CartesianState<double> nan_velocity;
+  nan_velocity.r = Vec3d(7e6, 0, 0);
+  nan_velocity.v = Vec3d(0, std::nan(""), 0);
+  EXPECT_THROW(ecef_to_spherical(nan_velocity), sk::InputError);
+  SphericalState<double> nan_state;
+  nan_state.r = 7e6;
+  nan_state.lat_dot = std::nan("");
+  EXPECT_THROW(spherical_to_ecef(nan_state), sk::InputError);
 }
 
 TEST(Geodetic, ErfaTestSuiteValues) {
