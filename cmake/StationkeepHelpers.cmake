@@ -4,6 +4,11 @@ add_library(sk_options INTERFACE)
 target_compile_features(sk_options INTERFACE cxx_std_20)
 target_compile_options(sk_options INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${SK_WERROR}>:-Werror>)
 target_include_directories(sk_options INTERFACE ${PROJECT_SOURCE_DIR})
+# GCC 12 at -O2/-O3 reports spurious -Wrestrict warnings inside libstdc++ for `"literal" + std::string`
+# (GCC bug 105651, fixed in GCC 13); silence that one warning there only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(sk_options INTERFACE -Wno-restrict)
+endif()
 
 # sk_module(<name> DEPS <targets...>): a library sk_<name> (alias sk::<name>) from every .cpp in the
 # calling folder; header-only when there is none.

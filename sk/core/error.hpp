@@ -29,10 +29,13 @@ class InputError : public Error {
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
-    std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (!key.empty()) s += ": key '" + key + "'";
-    return s + ": " + message;
+    // Built with append() only: GCC 12 reports a spurious -Wrestrict for operator+ chains here.
+    std::string s;
+    s.append(file.empty() ? std::string_view("<input>") : std::string_view(file));
+    if (line > 0) s.append(":").append(std::to_string(line));
+    if (!key.empty()) s.append(": key '").append(key).append("'");
+    s.append(": ").append(message);
+    return s;
   }
   std::string file_;
   int line_;
