@@ -5,22 +5,13 @@
 #include <cmath>
 
 #include "sk/core/error.hpp"
+#include "sk/orbit/local_frames.hpp"
 
 namespace sk::conjunction {
 
 Mat3d rtn_to_inertial(const Vec3d& r, const Vec3d& v) {
-  const Vec3d h = r.cross(v);
-  if (r.norm() == 0.0 || h.norm() == 0.0) {
-    throw NumericalError("RTN frame undefined: zero position or rectilinear motion");
-  }
-  const Vec3d r_hat = r.normalized();
-  const Vec3d n_hat = h.normalized();
-  const Vec3d t_hat = n_hat.cross(r_hat);
-  Mat3d m;
-  m.col(0) = r_hat;
-  m.col(1) = t_hat;
-  m.col(2) = n_hat;
-  return m;
+  // sk/orbit's rows are R, T, N in inertial axes; its transpose maps RTN components to inertial.
+  return orbit::rtn_rotation(r, v).transpose();
 }
 
 Mat3d covariance_rtn_to_inertial(const Mat3d& c_rtn, const Vec3d& r, const Vec3d& v) {

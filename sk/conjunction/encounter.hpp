@@ -16,7 +16,7 @@ using Mat2d = Eigen::Matrix2d;
 using Mat23d = Eigen::Matrix<double, 2, 3>;
 
 // Columns R̂ = r/|r|, T̂ = N̂×R̂, N̂ = r×v/|r×v| expressed in the frame of r and v: maps RTN
-// components to that frame. (Private helper until sk/orbit provides a public one.)
+// components to that frame (the transpose of sk::orbit::rtn_rotation).
 Mat3d rtn_to_inertial(const Vec3d& r, const Vec3d& v);
 
 // C_inertial = M C_rtn Mᵀ with M = rtn_to_inertial(r, v).
