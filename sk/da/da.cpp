@@ -82,11 +82,28 @@ void multiply_kernel_pairs(const Context& ctx, const double* pa, int amin, int a
   const int jb = ctx.degree_begin(bmin);
   for (int da = amin; da <= std::min(amax, o - bmin); ++da) {
     const int je = ctx.degree_begin(std::min(o - da, bmax) + 1);
+    // Two monomials of a at a time share the loads of b and the loop overhead.
+    int pending = -1;
     for (int ma = ctx.degree_begin(da); ma < ctx.degree_begin(da + 1); ++ma) {
       const int k = order[ma];
-      const double c = pa[k];
-      if (c == 0.0) continue;
-      const int* __restrict row = ctx.pair_row(k);
+      if (pa[k] == 0.0) continue;
+      if (pending < 0) {
+        pending = k;
+        continue;
+      }
+      const double c1 = pa[pending], c2 = pa[k];
+      const int* __restrict row1 = ctx.pair_row(pending);
+      const int* __restrict row2 = ctx.pair_row(k);
+      for (int m = jb; m < je; ++m) {
+        const double bm = bp[m];
+        r[row1[m]] += c1 * bm;
+        r[row2[m]] += c2 * bm;
+      }
+      pending = -1;
+    }
+    if (pending >= 0) {
+      const double c = pa[pending];
+      const int* __restrict row = ctx.pair_row(pending);
       for (int m = jb; m < je; ++m) r[row[m]] += c * bp[m];
     }
   }
