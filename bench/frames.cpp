@@ -58,6 +58,22 @@ void epoch_jd_ut1_and_tt(benchmark::State& state) {
 }
 BENCHMARK(epoch_jd_ut1_and_tt);
 
+void epoch_jd_tdb(benchmark::State& state) {
+  Epoch t = Epoch::parse("2004-04-06T07:51:28.386009");
+  for (auto _ : state) {
+    t += 60.0;
+    benchmark::DoNotOptimize(t.jd(TimeScale::TDB));
+  }
+}
+BENCHMARK(epoch_jd_tdb);
+
+void eop_table_read_xml(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        EopTable::read(std::string(SK_SHARED_DATA_DIR) + "/eop/finals2000A.2002.xml"));
+}
+BENCHMARK(eop_table_read_xml)->Unit(benchmark::kMillisecond);
+
 void eop_table_at(benchmark::State& state) {
   const EopTable table = EopTable::read(std::string(SK_SHARED_DATA_DIR) + "/eop/eopc04_08_IAU2000.04");
   Epoch t = Epoch::parse("2004-01-02T00:00:00");

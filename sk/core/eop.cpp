@@ -210,8 +210,14 @@ bool xml_block(const std::string& xml, std::size_t from, std::size_t to, const s
 
 std::vector<EopTable::Entry> read_finals_xml(const std::string& xml, const std::string& path) {
   std::vector<EopTable::Entry> out;
+  // Line numbers for messages, counted incrementally (the sets come in file order).
+  std::size_t counted_to = 0;
+  int line = 1;
   auto line_of = [&](std::size_t pos) {
-    return static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<long>(pos), '\n')) + 1;
+    line += static_cast<int>(std::count(xml.begin() + static_cast<long>(counted_to),
+                                        xml.begin() + static_cast<long>(pos), '\n'));
+    counted_to = pos;
+    return line;
   };
   std::size_t pos = 0, set_begin = 0, set_end = 0;
   while (xml_block(xml, pos, xml.size(), "EOPSet", set_begin, set_end)) {

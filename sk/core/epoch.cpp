@@ -152,7 +152,7 @@ DaySeconds tai_to_utc(std::int64_t tai_day, double tai_sec) {
 
 // TDB − TT (s) at the given two-part date, geocentric (ERFA eraDtdb with observer at the geocentre,
 // where the UT1 argument drops out).
-double tdb_minus_tt(double jd1, double jd2) {
+double dtdb_geocentric(double jd1, double jd2) {
   return eraDtdb(jd1, jd2, jd2 - std::floor(jd2), 0.0, 0.0, 0.0);
 }
 
@@ -178,7 +178,7 @@ ScaleDay in_scale(std::int64_t tai_day, double tai_sec, TimeScale scale, double 
     case TimeScale::TDB: {
       const DaySeconds tt = normalised(tai_day, tai_sec + tt_minus_tai);
       const auto [j1, j2] = jd_of(tt);
-      const DaySeconds tdb = normalised(tt.day, tt.sec + tdb_minus_tt(j1, j2));
+      const DaySeconds tdb = normalised(tt.day, tt.sec + dtdb_geocentric(j1, j2));
       return {tdb.day, tdb.sec, day_s};
     }
     case TimeScale::UTC: {
@@ -210,7 +210,7 @@ DaySeconds to_tai(std::int64_t day, double sec, TimeScale scale, double dut1) {
       DaySeconds tt = tdb;
       for (int i = 0; i < 2; ++i) {
         const auto [j1, j2] = jd_of(tt);
-        tt = normalised(tdb.day, tdb.sec - tdb_minus_tt(j1, j2));
+        tt = normalised(tdb.day, tdb.sec - dtdb_geocentric(j1, j2));
       }
       return normalised(tt.day, tt.sec - tt_minus_tai);
     }
@@ -521,6 +521,12 @@ std::string Epoch::to_doy(TimeScale scale, int decimals) const {
 double Epoch::tai_minus_utc() const {
   const DaySeconds utc = tai_to_utc(day_, sec_);
   return static_cast<double>(day_ - utc.day) * day_s + (sec_ - utc.sec);
+}
+
+double Epoch::tdb_minus_tt() const {
+  const DaySeconds tt = normalised(day_, sec_ + tt_minus_tai);
+  const auto [j1, j2] = jd_of(tt);
+  return dtdb_geocentric(j1, j2);
 }
 
 Epoch Epoch::operator+(double seconds) const {

@@ -63,6 +63,10 @@ class Epoch {
 
   // TAI − UTC at this instant (leap seconds), seconds.
   double tai_minus_utc() const;
+  // TDB − TT at this instant, seconds, geocentric (eraDtdb, the full Fairhead & Bretagnon series:
+  // ~8 µs per call). It changes by < 1.2 µs per hour and is linear over an hour to better than a
+  // nanosecond, so a caller converting many nearby instants can evaluate it sparsely and interpolate.
+  double tdb_minus_tt() const;
 
   Epoch operator+(double seconds) const;
   Epoch operator-(double seconds) const { return *this + (-seconds); }

@@ -213,6 +213,19 @@ TEST(Epoch, TdbMinusTtMatchesAlmanacSeries) {
   }
 }
 
+// tdb_minus_tt() is eraDtdb at the instant (truth: ERFA called directly at the TT date), and the
+// claim in its comment holds: over one hour it is linear to better than 1 ns (checked at the
+// mid-point; the monthly lunar terms make the actual deviation ~1e-10 s).
+TEST(Epoch, TdbMinusTtAccessor) {
+  for (double mjd = 45000.0; mjd < 62000.0; mjd += 1234.5) {
+    const Epoch e = Epoch::from_mjd(mjd, TimeScale::TT);
+    const auto [t1, t2] = e.jd(TimeScale::TT);
+    EXPECT_NEAR(e.tdb_minus_tt(), eraDtdb(t1, t2, t2 - std::floor(t2), 0, 0, 0), 1e-15);
+    const double mid = (e + 1800.0).tdb_minus_tt();
+    EXPECT_NEAR(mid, 0.5 * (e.tdb_minus_tt() + (e + 3600.0).tdb_minus_tt()), 1e-9) << mjd;
+  }
+}
+
 TEST(Epoch, Ut1IsUtcPlusDut1) {
   const Epoch e = Epoch::parse("2004-04-06T07:51:28.386009");
   const double dut1 = -0.4399619;
