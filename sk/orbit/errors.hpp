@@ -1,7 +1,7 @@
 // Error reporting of sk/orbit: bad arguments become sk::InputError naming the offending quantity
 // (the key); there is no file or line for a function argument. Out of line so that the message
 // formatting of sk::InputError is compiled once (it also sidesteps GCC 12's false -Wrestrict on the
-// inlined std::string concatenation, GCC bug 105329).
+// inlined std::string concatenation, GCC bug 105651).
 #pragma once
 
 #include <string>
