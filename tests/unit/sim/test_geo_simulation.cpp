@@ -14,6 +14,7 @@
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/io/geo_scenario.hpp"
+#include "sk/io/oem.hpp"
 #include "sk/io/results.hpp"
 #include "sk/sim/geo_simulation.hpp"
 
@@ -114,10 +115,13 @@ TEST(GeoSimulation, WritesTheResultsContract) {
   EXPECT_EQ(lines(dir / "maneuvers.csv"), 1 + static_cast<int>(r.burns.size()));
   EXPECT_EQ(lines(dir / "timeline.csv"), 1 + static_cast<int>(r.timeline.size()));
   EXPECT_EQ(static_cast<int>(r.timeline.size()), 5 * 24 + 1);  // hourly, both ends
-  std::ifstream oem(dir / "ephemeris.oem");
-  std::string first;
-  std::getline(oem, first);
-  EXPECT_EQ(first, "CCSDS_OEM_VERS = 2.0");
+  // The OEM reads back through the project's CCSDS reader with every truth sample.
+  const io::Oem oem = io::read_oem((dir / "ephemeris.oem").string());
+  ASSERT_EQ(oem.segments.size(), 1u);
+  ASSERT_EQ(oem.segments[0].states.size(), r.ephemeris.size());
+  EXPECT_EQ(oem.segments[0].metadata.ref_frame, "GCRF");
+  // km with the writer's decimals: 1 mm is ample
+  EXPECT_LT((oem.segments[0].states[0].state.head<3>() - r.ephemeris[0].state_gcrf.head<3>()).norm(), 1e-3);
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json.tmp"));
   const std::string table = io::summary_table(r);
   EXPECT_NE(table.find("north-south"), std::string::npos);
