@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "sk/core/error.hpp"
+#include "sk/env/shadow.hpp"
 
 namespace sk::propagate {
 
@@ -88,6 +90,22 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
   std::vector<double> g_prev(req.events.size());
   for (std::size_t i = 0; i < req.events.size(); ++i) g_prev[i] = req.events[i].g(req.start, req.initial_state);
 
+  // Shadow boundaries switch SRP on and off within minutes: a known kind of discontinuity. They are
+  // located like events and the integration is restarted on them, so that no step straddles one
+  // (an adaptive step across the penumbra is otherwise accepted or rejected by chance).
+  std::vector<std::function<double(const Epoch&, const Vec6d&)>> internal;
+  if (d.solar_radiation_pressure && d.shadow != ShadowModel::None) {
+    auto eph = d.ephemeris;
+    if (d.shadow == ShadowModel::Conical) {
+      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return eclipse_switching_functions(y.head<3>(), eph->sun(t)).penumbra; });
+      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return eclipse_switching_functions(y.head<3>(), eph->sun(t)).umbra; });
+    } else {
+      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return cylindrical_switching_function(y.head<3>(), eph->sun(t)); });
+    }
+  }
+  std::vector<double> gi_prev(internal.size());
+  for (std::size_t i = 0; i < internal.size(); ++i) gi_prev[i] = internal[i](req.start, req.initial_state);
+
   auto stepper = make_stepper(y0);
   double t_seg = 0.0;
   for (double seg_end : segment_ends) {
@@ -101,7 +119,37 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
     }
     while (stepper.t() < seg_end) {
       stepper.step(seg_end);
-      const double ta = stepper.t_previous(), tb = stepper.t();
+      const double ta = stepper.t_previous();
+      double tb = stepper.t();
+      // Earliest shadow boundary inside the step: the step is cut there.
+      bool cut = false;
+      std::vector<double> gi_end(internal.size());
+      for (std::size_t i = 0; i < internal.size(); ++i) {
+        gi_end[i] = internal[i](req.start + tb, orbit_part<N>(stepper.y()));
+      }
+      for (std::size_t i = 0; i < internal.size(); ++i) {
+        if ((gi_prev[i] < 0.0) != (gi_end[i] < 0.0)) {
+          auto g_at = [&](double t) { return internal[i](req.start + t, orbit_part<N>(stepper.state_at(t))); };
+          const double tr = find_root_brent(g_at, ta, tb, gi_prev[i], gi_end[i], settings.event_time_tolerance);
+          if (tr > ta && tr < tb) {
+            tb = tr;
+            cut = true;
+          }
+        }
+      }
+      State y_cut;
+      if (cut) {
+        y_cut = stepper.state_at(tb);
+        for (std::size_t i = 0; i < internal.size(); ++i) {
+          const double g = internal[i](req.start + tb, orbit_part<N>(y_cut));
+          // At the boundary itself, count the crossing as done when it was the one that cut.
+          gi_prev[i] = (std::abs(g) < 1e-12 || (gi_prev[i] < 0.0) != (g < 0.0)) ? gi_end[i] : g;
+        }
+      } else {
+        gi_prev = gi_end;
+      }
+      auto state_in_step = [&](double t) { return stepper.state_at(t); };
+      const State y_end = cut ? y_cut : stepper.y();
       double t_stop = tb;
       bool stop = false;
       if (!req.events.empty()) {
@@ -116,11 +164,11 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
         for (std::size_t i = 0; i < req.events.size(); ++i) {
           const EventDetector& ev = req.events[i];
           auto g_at = [&](double t) {
-            return ev.g(req.start + t, orbit_part<N>(stepper.state_at(t)));
+            return ev.g(req.start + t, orbit_part<N>(state_in_step(t)));
           };
           double ga = g_prev[i];
           for (std::size_t c = 1; c < checks.size(); ++c) {
-            const double gb = c + 1 == checks.size() ? ev.g(req.start + tb, orbit_part<N>(stepper.y()))
+            const double gb = c + 1 == checks.size() ? ev.g(req.start + tb, orbit_part<N>(y_end))
                                                      : g_at(checks[c]);
             if ((ga < 0.0) != (gb < 0.0)) {
               const bool increasing = gb >= 0.0;
@@ -129,7 +177,7 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
               if (wanted) {
                 const double tr = find_root_brent(g_at, checks[c - 1], checks[c], ga, gb,
                                                   settings.event_time_tolerance);
-                found.push_back({ev.name, req.start + tr, orbit_part<N>(stepper.state_at(tr)), increasing});
+                found.push_back({ev.name, req.start + tr, orbit_part<N>(state_in_step(tr)), increasing});
                 if (ev.terminal && (!stop || tr < t_stop)) {
                   stop = true;
                   t_stop = tr;
@@ -147,17 +195,18 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
       }
       while (next_output < outputs.size() && outputs[next_output] <= t_stop) {
         const double to = outputs[next_output++];
-        result.samples.push_back(sample(to, stepper.state_at(to)));
+        result.samples.push_back(sample(to, to == tb ? y_end : state_in_step(to)));
       }
       if (stop) {
         result.stopped_by_event = true;
-        const State ys = stepper.state_at(t_stop);
+        const State ys = state_in_step(t_stop);
         if (result.samples.back().epoch != req.start + t_stop) result.samples.push_back(sample(t_stop, ys));
         result.final_state = sample(t_stop, ys);
         result.evaluations = stepper.evaluations();
         result.steps = stepper.accepted_steps();
         return result;
       }
+      if (cut) stepper.reset(tb, y_cut);
     }
     t_seg = seg_end;
   }
