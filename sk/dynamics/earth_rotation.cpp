@@ -93,7 +93,7 @@ EarthRotationState EarthRotation::state(double seconds) const {
   }
   // Cubic Lagrange interpolation through nodes k−1 … k+2: the largest short-period nutation terms
   // (13.66 d, ≈ 0.09″ in X) would leave ≈ 3 cm at GEO with linear interpolation over 6 h; the cubic
-  // leaves < 0.1 mm (measured in the unit test).
+  // leaves 0.2 mm (measured in the unit test).
   const double w = u - k;
   const double l[4] = {-w * (w - 1.0) * (w - 2.0) / 6.0, (w + 1.0) * (w - 1.0) * (w - 2.0) / 2.0,
                        -(w + 1.0) * w * (w - 2.0) / 2.0, (w + 1.0) * w * (w - 1.0) / 6.0};

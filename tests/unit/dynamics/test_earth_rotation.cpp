@@ -75,7 +75,7 @@ TEST(EarthRotation, NodeGridAddsLessThanAMillimetreAtGeoOverAYear) {
     worst = std::max(worst, ((cached.gcrf_to_itrf(s) - exact) * r_geo).norm());
   }
   // The requirement is ≪ 1 m over a year at GEO. Linear interpolation over 6 h nodes gave 5 cm here
-  // (13.66-day nutation term); the cubic leaves < 0.1 mm. 1 mm is the bound we document.
+  // (13.66-day nutation term); the cubic leaves 0.2 mm (measured). 1 mm is the bound we document.
   EXPECT_LT(worst, 1e-3) << worst;
   RecordProperty("max_displacement_m", std::to_string(worst));
 }
