@@ -1,10 +1,6 @@
 // IERS EOP readers and interpolation. Units of the files: C04 — arcsec, s, s, arcsec; finals2000A
 // text and XML — arcsec, s, ms (LOD), mas (dX, dY) (IERS readme.finals2000A). Bulletin B values are
 // preferred where a finals file gives them (they are the IERS final values), Bulletin A otherwise.
-// GCC 12 at -O3 raises a false -Wrestrict inside std::string concatenation inlined from
-// InputError's message formatting (GCC bug 105329); the diagnostic is located in <string>, so it
-// can only be silenced before that header is first included.
-#pragma GCC diagnostic ignored "-Wrestrict"
 
 #include "sk/core/eop.hpp"
 

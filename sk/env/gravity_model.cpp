@@ -1,11 +1,5 @@
 // Gravity coefficient container and the ICGEM / EGM ASCII / GMAT .cof readers.
 
-// GCC 12 reports a false -Wrestrict inside std::string's operator+ once sk::InputError's message
-// formatting is inlined here (GCC bug 105651); the warning is about libstdc++ internals, not this
-// file.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
 #include "sk/env/gravity_model.hpp"
 
 #include <zlib.h>

@@ -2,13 +2,7 @@
 // start/end/step (JD TDB), NCON, AU (km), EMRAT, pointer table IPT(3,12), DE number, libration
 // pointer; for NCON > 400 the extra names and the pointers of items 14–15 follow. Record 2: NCON
 // constant values. Then one record per interval: [JD start, JD end, Chebyshev coefficients ...],
-// NCOEFF doubles each. GCC 12 at -O3 reports a false -Wrestrict (GCC PR 105651) inside
-// std::string's operator+ when sk::InputError's message formatting is inlined; the code is correct.
-// Remove once core's error.hpp formats without `const char* + std::string&&` or the compiler is
-// fixed.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
+// NCOEFF doubles each.
 
 #include "sk/env/jpl_ephemeris.hpp"
 
@@ -65,9 +59,7 @@ std::string trim(std::string s) {
   return first == std::string::npos ? std::string() : s.substr(first);
 }
 
-// Out of line: GCC 12 at -O3 raises a false -Wrestrict (PR 105651) when InputError's message
-// concatenation is inlined with constant arguments.
-[[noreturn, gnu::noinline]] void bad_file(const std::string& path, const std::string& key,
+[[noreturn]] void bad_file(const std::string& path, const std::string& key,
                                           const std::string& msg) {
   throw InputError(path, 0, key, msg);
 }
