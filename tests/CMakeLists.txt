@@ -28,3 +28,25 @@ add_test(NAME cli.version COMMAND stationkeep --version)
 set_tests_properties(cli.version PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "stationkeep ${PROJECT_VERSION}")
 add_test(NAME cli.help COMMAND stationkeep --help)
 set_tests_properties(cli.help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "conjunction")
+
+# End-to-end runs of the three jobs. Their numbers are checked by the library tests; these check that
+# the command works, writes its files and turns bad input into a clear error with exit code 2.
+add_test(NAME cli.run.default COMMAND stationkeep run -q -o ${CMAKE_BINARY_DIR}/cli-run)
+set_tests_properties(cli.run.default PROPERTIES LABELS validation
+                     PASS_REGULAR_EXPRESSION "north-south.*east-west.*results written")
+add_test(NAME cli.run.bad_scenario COMMAND stationkeep run
+         ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDMExample1.txt -q -o ${CMAKE_BINARY_DIR}/cli-run-bad)
+set_tests_properties(cli.run.bad_scenario PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "input error: .*CDMExample1.txt:3: TOML syntax error")
+add_test(NAME cli.propagate.geo_drift_2003
+         COMMAND stationkeep propagate ${PROJECT_SOURCE_DIR}/examples/geo-drift-2003.toml
+                 --output ${CMAKE_BINARY_DIR}/cli-propagate)
+set_tests_properties(cli.propagate.geo_drift_2003 PROPERTIES LABELS validation)
+add_test(NAME cli.conjunction.json
+         COMMAND stationkeep conjunction assess
+                 ${SK_SHARED_DATA_DIR}/ccsds/cdm/ION_SCV8_vs_STARLINK_1233.txt --hbr 10 --json)
+set_tests_properties(cli.conjunction.json PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "\"mahalanobis_sq\"")
+add_test(NAME cli.conjunction.bad COMMAND stationkeep conjunction assess
+         ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDM-missing-TCA.txt)
+set_tests_properties(cli.conjunction.bad PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "input error: .*CDM-missing-TCA.txt:5: key .TCA.")
