@@ -1,22 +1,22 @@
 // DA flow expansion of a one-day GEO arc (issue #3 target: under 1 s): 12 DA variables at order 4,
 // the 6 initial-state deviations plus 6 parameters of a control acceleration u(t) = p_0..2 +
 // (t / T) p_3..5 (inertial, m/s^2), the shape of the seed-000 TPBVP algebra (6 state + 6 costate
-// variables). Force model: EGM96 3x3, Sun, Moon, SRP (tests/validation/da_flow_model.hpp),
-// 48 fixed RKF7(8) steps of 30 min (the step the validation test shows converged), 625 evaluations.
-// Not included: the costate equations themselves (they belong to the DA planner in sk/geo).
+// variables). Force model: sk::Dynamics with EGM96 3x3, Sun, Moon, SRP with the conical shadow
+// (tests/validation/da_flow_dynamics.hpp), 48 fixed RKF7(8) steps of 30 min (the step the validation
+// test shows converged), 624 evaluations. Not included: the costate equations themselves (they
+// belong to the DA planner in sk/geo).
 #include <benchmark/benchmark.h>
 
 #include "sk/da/map.hpp"
 #include "sk/propagate/runge_kutta.hpp"
-#include "tests/validation/da_flow_model.hpp"
+#include "tests/validation/da_flow_dynamics.hpp"
 
 namespace {
 
 using sk::da::DA;
 using State = sk::Vec6<DA>;
 
-sk::da::DAVector one_day_map(const sk::da_flow::GeoArcModel& model, const sk::da::ContextPtr& ctx,
-                             int steps) {
+sk::da::DAVector one_day_map(const sk::Dynamics& d, const sk::da::ContextPtr& ctx, int steps) {
   const sk::Vec6d x0 = sk::da_flow::geo_state(60.0 * sk::constants::deg);
   State y;
   for (int i = 0; i < 6; ++i) y[i] = DA::variable(ctx, i, x0[i]);
@@ -27,7 +27,7 @@ sk::da::DAVector one_day_map(const sk::da_flow::GeoArcModel& model, const sk::da
   }
   const double span = 86400.0, h = span / steps;
   auto f = [&](double t, const State& x) {
-    State dx = model.derivative(DA(t), x);
+    State dx = sk::da_flow::derivative(d, t, x);
     dx.tail<3>() += p0 + (t / span) * p1;
     return dx;
   };
@@ -36,10 +36,10 @@ sk::da::DAVector one_day_map(const sk::da_flow::GeoArcModel& model, const sk::da
 }
 
 void GeoOneDayOrder4Vars12(benchmark::State& state) {
-  const sk::da_flow::GeoArcModel model;
+  const sk::Dynamics d = sk::da_flow::geo_arc_dynamics(86400.0);
   const auto ctx = sk::da::make_context(4, 12);
   for (auto _ : state) {
-    const sk::da::DAVector map = one_day_map(model, ctx, 48);
+    const sk::da::DAVector map = one_day_map(d, ctx, 48);
     benchmark::DoNotOptimize(map[0].coefficients().data());
   }
 }

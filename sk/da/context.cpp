@@ -1,7 +1,3 @@
-// GCC 12 reports a false -Wrestrict inside std::string operator+ once sk::InputError::format is
-// inlined at -O3 (GCC bug 105329); the pragma keeps -Werror builds of this file clean.
-#pragma GCC diagnostic ignored "-Wrestrict"
-
 #include "sk/da/context.hpp"
 
 #include <algorithm>

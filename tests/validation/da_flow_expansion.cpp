@@ -1,9 +1,11 @@
 // Flow expansion in DA (issue #3, seed-000 §2.2.3 and eqs. 4.16-4.17): a DA initial state, and a DA
-// time span, propagated with the project's RKF7(8) and RK4 steppers (sk/propagate/runge_kutta.hpp)
-// through a GEO force model with the EGM96 3x3 field, Sun, Moon and SRP (da_flow_model.hpp).
-// Truths: the double propagation of the same steps (the map at 0 and the map evaluated at a
-// deviation), the variational equations integrated in double with analytic gradients (the order-1
-// map is the state transition matrix), and the equations of motion themselves (d x_f / d T = f(x_f, T)).
+// time span, propagated with the project's RKF7(8) and RK4 steps (sk/propagate/runge_kutta.hpp)
+// through the project's force-model composition sk::Dynamics: EGM96 3x3 in ITRF, Sun and Moon,
+// SRP with the conical shadow (da_flow_dynamics.hpp).
+// Truths: the double propagation of the same steps through the same Dynamics (the map at 0 and the
+// map evaluated at a deviation), the variational equations of sk/propagate/equations_of_motion.hpp
+// integrated in double with analytic gradients (the order-1 map is the state transition matrix),
+// and the equations of motion themselves (d x_f / d T = f(x_f, T)).
 // Fixed steps are used so that the DA map is the Taylor expansion of one and the same discrete
 // propagator: what is left between map and direct propagation is then the truncation of the series.
 #include <gtest/gtest.h>
@@ -13,36 +15,25 @@
 
 #include "sk/da/map.hpp"
 #include "sk/propagate/runge_kutta.hpp"
-#include "tests/validation/da_flow_model.hpp"
+#include "tests/validation/da_flow_dynamics.hpp"
 
 namespace {
 
 using sk::da::DA;
 using sk::da::DAVector;
-using sk::da_flow::GeoArcModel;
+using sk::da_flow::derivative;
 
 constexpr double kDay = 86400.0;
+constexpr double kLongestSpan = kDay + 3600.0;  // the time-span test reaches one day + 20 min
 
 template <class T>
-sk::Vec6<T> propagate(const GeoArcModel& model, sk::Vec6<T> y, double span, int steps, bool rk78) {
-  auto f = [&](double t, const sk::Vec6<T>& x) { return model.derivative(T(t), x); };
+sk::Vec6<T> propagate(const sk::Dynamics& d, sk::Vec6<T> y, double span, int steps, bool rk78) {
+  auto f = [&](double t, const sk::Vec6<T>& x) { return derivative(d, t, x); };
   const double h = span / steps;
   for (int i = 0; i < steps; ++i) {
     const double t = i * h;
     y = rk78 ? sk::propagate::rkf78_step(f, t, y, h) : sk::propagate::rk4_step(f, t, y, h);
   }
-  return y;
-}
-
-// Time rescaled to tau in [0, 1]: t = tau S, dz/dtau = S f(z, tau S) (seed-000 eqs. 4.16-4.17).
-template <class T, class Span>
-sk::Vec6<T> propagate_rescaled(const GeoArcModel& model, sk::Vec6<T> y, const Span& span, int steps) {
-  auto f = [&](double tau, const sk::Vec6<T>& x) {
-    const T t = T(tau * span);
-    return sk::Vec6<T>(T(span) * model.derivative(t, x));
-  };
-  const double h = 1.0 / steps;
-  for (int i = 0; i < steps; ++i) y = sk::propagate::rkf78_step(f, i * h, y, h);
   return y;
 }
 
@@ -54,81 +45,75 @@ sk::Vec6<DA> da_state(const sk::da::ContextPtr& ctx, const sk::Vec6d& x0) {
 
 DAVector as_map(const sk::Vec6<DA>& y) { return DAVector(y); }
 
-// The independent STM: the variational equations Phi' = [[0, I], [G, 0]] Phi integrated in double
-// with the same steps, G = dA/dr from the field's analytic gradient (sk/env) and the closed-form
-// gradients of the point masses and of SRP. A Runge-Kutta step of the augmented system is exactly the
-// derivative of the step, so this matches the order-1 DA map up to rounding, with no truncation error.
-using Variational = Eigen::Matrix<double, 42, 1>;
-
-sk::Mat3d point_mass_gradient(const sk::Vec3d& d, double k) {  // d/dr of k d / |d|^3 with d = r - c
-  const double dn = d.norm();
-  return k * (sk::Mat3d::Identity() / (dn * dn * dn) - 3.0 * d * d.transpose() / std::pow(dn, 5));
-}
-
-Variational variational_derivative(const GeoArcModel& model, double t, const Variational& y) {
-  const sk::Vec6d x = y.head<6>();
-  const sk::Vec3d r = x.head<3>();
-  const double theta = model.theta0 + sk::constants::earth_rotation_rate * t;
-  const double c = std::cos(theta), s = std::sin(theta);
-  sk::Mat3d rot;  // inertial -> rotating
-  rot << c, s, 0, -s, c, 0, 0, 0, 1;
-  sk::Mat3d g_bf;
-  model.field->acceleration(sk::Vec3d(rot * r), &g_bf);
-  const sk::Vec3d sun = model.sun(t), moon = model.moon(t);
-  const double au2 = sk::constants::astronomical_unit * sk::constants::astronomical_unit;
-  const sk::Mat3d g = rot.transpose() * g_bf * rot +
-                      point_mass_gradient(r - sun, -sk::constants::gm_sun) +
-                      point_mass_gradient(r - moon, -sk::constants::gm_moon) +
-                      point_mass_gradient(r - sun, sk::constants::solar_pressure_1au *
-                                                       model.cr_area_over_mass * au2);
-  Variational dy;
-  dy.head<6>() = model.derivative(t, x);
-  for (int j = 0; j < 6; ++j) {
-    const sk::Vec6d col = y.segment<6>(6 + 6 * j);
-    dy.segment<3>(6 + 6 * j) = col.tail<3>();
-    dy.segment<3>(9 + 6 * j) = g * col.head<3>();
-  }
+// The independent STM: the project's variational equations (sk::propagate::variational_derivative,
+// Phi' = [[0, I], [G, 0]] Phi with G from the field's analytic gradient and the closed-form
+// third-body gradients) integrated in double with the same steps. They neglect the SRP gradient
+// (dynamics.hpp); the DA map does not, so the closed-form cannonball gradient is added here
+// (a = k d / |d|^3 with d = r - r_sun: dA/dr = -central_gravity_gradient(d, k)). A Runge-Kutta step
+// of the augmented system is exactly the derivative of the step, so this matches the order-1 DA map
+// up to rounding, with no truncation error.
+Eigen::VectorXd variational_with_srp(const sk::Dynamics& d, double t, const Eigen::VectorXd& y,
+                                     bool srp_gradient) {
+  Eigen::VectorXd dy = sk::propagate::variational_derivative(d, t, y, {}, {});
+  if (!srp_gradient) return dy;
+  const sk::DynamicsEnvironment env = sk::environment_at(d, t);
+  const sk::Vec3d r = y.head<3>();
+  constexpr double au2 = sk::constants::astronomical_unit * sk::constants::astronomical_unit;
+  const double k = sk::constants::solar_pressure_1au * d.spacecraft.cr * d.spacecraft.srp_area /
+                   d.spacecraft.mass * sk::illumination(d, r, env.sun) * au2;
+  const sk::Mat3d g_srp = -sk::central_gravity_gradient(sk::Vec3d(r - env.sun), k);
+  for (int j = 0; j < 6; ++j) dy.segment<3>(9 + 6 * j) += g_srp * y.segment<3>(6 + 6 * j);
   return dy;
 }
 
-Eigen::MatrixXd variational_stm(const GeoArcModel& model, const sk::Vec6d& x0, double span, int steps,
-                                bool rk78) {
-  Variational y;
+sk::Mat6d variational_stm(const sk::Dynamics& d, const sk::Vec6d& x0, double span, int steps,
+                          bool rk78, bool srp_gradient = true) {
+  Eigen::VectorXd y(sk::propagate::variational_size(0));
   y.head<6>() = x0;
-  Eigen::Map<Eigen::Matrix<double, 6, 6>>(y.data() + 6).setIdentity();
-  auto f = [&](double t, const Variational& v) { return variational_derivative(model, t, v); };
+  Eigen::Map<sk::Mat6d>(y.data() + 6).setIdentity();
+  auto f = [&](double t, const Eigen::VectorXd& v) { return variational_with_srp(d, t, v, srp_gradient); };
   const double h = span / steps;
   for (int i = 0; i < steps; ++i)
     y = rk78 ? sk::propagate::rkf78_step(f, i * h, y, h) : sk::propagate::rk4_step(f, i * h, y, h);
-  return Eigen::Map<const Eigen::Matrix<double, 6, 6>>(y.data() + 6);
+  return Eigen::Map<const sk::Mat6d>(y.data() + 6);
 }
 
 class DaFlowExpansion : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    model_ = new GeoArcModel();
+    dynamics_ = new sk::Dynamics(sk::da_flow::geo_arc_dynamics(kLongestSpan));
     x0_ = sk::da_flow::geo_state(60.0 * sk::constants::deg);
     const auto ctx = sk::da::make_context(6, 6);
-    map_rk78_ = new DAVector(as_map(propagate(*model_, da_state(ctx, x0_), kDay, 48, true)));
+    map_rk78_ = new DAVector(as_map(propagate(*dynamics_, da_state(ctx, x0_), kDay, 48, true)));
   }
   static void TearDownTestSuite() {
     delete map_rk78_;
-    delete model_;
+    delete dynamics_;
   }
-  static GeoArcModel* model_;
+  static sk::Dynamics* dynamics_;
   static sk::Vec6d x0_;
   static DAVector* map_rk78_;  // order 6, one day, 48 RKF7(8) steps of 30 min
 };
-GeoArcModel* DaFlowExpansion::model_ = nullptr;
+sk::Dynamics* DaFlowExpansion::dynamics_ = nullptr;
 sk::Vec6d DaFlowExpansion::x0_;
 DAVector* DaFlowExpansion::map_rk78_ = nullptr;
 
+TEST_F(DaFlowExpansion, ArcStaysInSunlight) {
+  // Precondition of a smooth map: the shadow function (evaluated in double) is 1 all along the arc.
+  for (int i = 0; i <= 48; ++i) {
+    const double t = i * kDay / 48;
+    const sk::Vec6d x = propagate(*dynamics_, x0_, t, i == 0 ? 1 : i, true);
+    const sk::DynamicsEnvironment env = sk::environment_at(*dynamics_, t);
+    EXPECT_EQ(sk::illumination(*dynamics_, x.head<3>(), env.sun), 1.0) << "t = " << t;
+  }
+}
+
 TEST_F(DaFlowExpansion, ConstantPartEqualsDoublePropagation) {
-  const sk::Vec6d reference = propagate(*model_, x0_, kDay, 48, true);
+  const sk::Vec6d reference = propagate(*dynamics_, x0_, kDay, 48, true);
   const Eigen::VectorXd c = sk::da::cons(*map_rk78_);
   // The constant part runs the same operations as the double propagation except that a / b is
-  // a * (1 / b) in DA: one rounding per division, accumulated over 624 evaluations (observed:
-  // bit-identical with this model). 1e-6 m (and 1e-10 m/s) is ~1e2 ulps of a GEO radius.
+  // a * (1 / b) in DA: one rounding per division, accumulated over 624 evaluations.
+  // 1e-6 m (and 1e-10 m/s) is ~1e2 ulps of a GEO radius.
   std::printf("constant part vs double: %.3e m, %.3e m/s\n", (c.head<3>() - reference.head<3>()).norm(),
               (c.tail<3>() - reference.tail<3>()).norm());
   EXPECT_LT((c.head<3>() - reference.head<3>()).norm(), 1e-6);
@@ -137,12 +122,15 @@ TEST_F(DaFlowExpansion, ConstantPartEqualsDoublePropagation) {
 
 TEST_F(DaFlowExpansion, OrderOneMapIsTheStateTransitionMatrix) {
   const Eigen::MatrixXd stm = sk::da::jacobian(*map_rk78_);
-  const Eigen::MatrixXd reference = variational_stm(*model_, x0_, kDay, 48, true);
+  const sk::Mat6d reference = variational_stm(*dynamics_, x0_, kDay, 48, true);
+  const sk::Mat6d without_srp = variational_stm(*dynamics_, x0_, kDay, 48, true, false);
   for (int j = 0; j < 6; ++j) {
     const double rel = (stm.col(j) - reference.col(j)).norm() / reference.col(j).norm();
-    std::printf("STM column %d: relative difference to the variational equations %.2e\n", j, rel);
-    // Same discrete scheme, so only rounding separates them (observed <= 3e-15): 1e-12 relative is
-    // a margin for the different order of operations over 624 evaluations.
+    const double rel_no_srp = (stm.col(j) - without_srp.col(j)).norm() / without_srp.col(j).norm();
+    std::printf("STM column %d: relative difference %.2e (%.2e without the SRP gradient)\n", j, rel,
+                rel_no_srp);
+    // Same discrete scheme, so only rounding separates them: 1e-12 relative is a margin for the
+    // different order of operations over 624 evaluations.
     EXPECT_LT(rel, 1e-12) << "column " << j;
   }
 }
@@ -151,7 +139,7 @@ TEST_F(DaFlowExpansion, ErrorFallsWithOrder) {
   // 10 km and 1 m/s deviations: far outside the linear regime of a one-day GEO arc.
   sk::Vec6d dx;
   dx << 10e3, -5e3, 2e3, 1.0, -0.5, 0.3;
-  const sk::Vec6d direct = propagate(*model_, sk::Vec6d(x0_ + dx), kDay, 48, true);
+  const sk::Vec6d direct = propagate(*dynamics_, sk::Vec6d(x0_ + dx), kDay, 48, true);
   std::vector<double> error(7);
   for (int order = 1; order <= 6; ++order) {
     const Eigen::VectorXd mapped =
@@ -166,25 +154,25 @@ TEST_F(DaFlowExpansion, ErrorFallsWithOrder) {
     if (error[order - 1] < 1e-5) break;
     EXPECT_LT(error[order], error[order - 1] / 10.0) << "order " << order;
   }
-  EXPECT_GT(error[1], 1.0);     // the deviation is truly nonlinear
+  EXPECT_GT(error[1], 1.0);    // the deviation is truly nonlinear
   EXPECT_LT(error[6], 1e-4);   // converged to well below a millimetre
 }
 
 TEST(DaFlowExpansionRk4, MapMatchesRk4PropagationAndStm) {
-  const GeoArcModel model;
+  const sk::Dynamics d = sk::da_flow::geo_arc_dynamics(kDay);
   const sk::Vec6d x0 = sk::da_flow::geo_state(-30.0 * sk::constants::deg);
   const auto ctx = sk::da::make_context(3, 6);
   const int steps = 144;  // 10-minute RK4 steps
-  const DAVector map = as_map(propagate(model, da_state(ctx, x0), kDay, steps, false));
-  const sk::Vec6d reference = propagate(model, x0, kDay, steps, false);
+  const DAVector map = as_map(propagate(d, da_state(ctx, x0), kDay, steps, false));
+  const sk::Vec6d reference = propagate(d, x0, kDay, steps, false);
   EXPECT_LT((sk::da::cons(map).head<3>() - reference.head<3>()).norm(), 1e-6);  // as for RKF7(8)
   const Eigen::MatrixXd stm = sk::da::jacobian(map);
-  const Eigen::MatrixXd stm_reference = variational_stm(model, x0, kDay, steps, false);
+  const sk::Mat6d stm_reference = variational_stm(d, x0, kDay, steps, false);
   for (int j = 0; j < 6; ++j)  // rounding only, as for RKF7(8)
     EXPECT_LT((stm.col(j) - stm_reference.col(j)).norm() / stm_reference.col(j).norm(), 1e-12);
   sk::Vec6d dx;
   dx << 1e3, 2e3, -1e3, 0.1, 0.2, -0.1;
-  const sk::Vec6d direct = propagate(model, sk::Vec6d(x0 + dx), kDay, steps, false);
+  const sk::Vec6d direct = propagate(d, sk::Vec6d(x0 + dx), kDay, steps, false);
   double previous = 1e300;
   for (int order = 1; order <= 3; ++order) {
     const double e = (sk::da::evaluate(sk::da::truncate(map, order), Eigen::VectorXd(dx)).head<3>() -
@@ -196,29 +184,50 @@ TEST(DaFlowExpansionRk4, MapMatchesRk4PropagationAndStm) {
   }
 }
 
-// A DA time span: the arc length T = T0 + dT is the 7th DA variable.
+// A DA time span T = T0 + dT, dT the 7th DA variable (seed-000 eqs. 4.16-4.17: time rescaled to
+// tau in [0, 1], dz/dtau = S f(z, t(tau))). sk::Dynamics evaluates its environment (Earth rotation,
+// Sun, Moon) at a double time, so the arc is split: [0, T0] at double times with the DA state, then
+// the free segment [T0, T0 + dT] rescaled, t = T0 + tau dT, whose environment is taken at the
+// constant part of t, i.e. frozen at T0. Neglected: d(environment)/dt over the segment only; the
+// acceleration error is (da/dt) tau dT, hence a position error (da/dt) dT^3 / 6 (quantified below).
+// d x_f / d T at dT = 0 is unaffected: it needs the environment at T0 only.
+template <class T>
+sk::Vec6<T> propagate_free_segment(const sk::Dynamics& d, sk::Vec6<T> y, double t0, const T& span,
+                                   int steps, bool frozen_environment) {
+  using sk::scalar_value;  // the DA overload is found by argument-dependent lookup
+  auto f = [&](double tau, const sk::Vec6<T>& x) {
+    const double t = frozen_environment ? t0 : t0 + tau * scalar_value(span);
+    return sk::Vec6<T>(span * derivative(d, t, x));
+  };
+  const double h = 1.0 / steps;
+  for (int i = 0; i < steps; ++i) y = sk::propagate::rkf78_step(f, i * h, y, h);
+  return y;
+}
+
 TEST(DaFlowExpansionTimeSpan, MapInStateAndDurationMatchesDirectPropagation) {
-  const GeoArcModel model;
+  const sk::Dynamics d = sk::da_flow::geo_arc_dynamics(kLongestSpan);
   const sk::Vec6d x0 = sk::da_flow::geo_state(60.0 * sk::constants::deg);
   const auto ctx = sk::da::make_context(5, 7);
-  const DA span = DA::variable(ctx, 6, kDay);
-  const int steps = 48;
-  const DAVector map = as_map(propagate_rescaled(model, da_state(ctx, x0), span, steps));
-  // d x_f / d T is the right-hand side at the end of the arc, to the integration error of the
-  // 30-minute steps (~1e-9 relative).
-  const sk::Vec6d xf = propagate_rescaled(model, x0, kDay, steps);
-  const sk::Vec6d f_end = model.derivative(kDay, xf);
+  const DA dT = DA::variable(ctx, 6, 0.0);
+  const int steps = 48, segment_steps = 4;
+  const DAVector map = as_map(propagate_free_segment(
+      d, propagate(d, da_state(ctx, x0), kDay, steps, true), kDay, dT, segment_steps, true));
+  // d x_f / d T is the right-hand side at the end of the arc: exact for the RK step at dT = 0
+  // (sum of the weights is 1), so only rounding remains.
+  const sk::Vec6d xf = propagate(d, x0, kDay, steps, true);
+  const sk::Vec6d f_end = derivative(d, kDay, xf);
   const Eigen::MatrixXd jac = sk::da::jacobian(map);
   const double rel = (jac.col(6) - f_end).norm() / f_end.norm();
   std::printf("dx_f/dT vs f(x_f, T): relative %.2e\n", rel);
-  EXPECT_LT(rel, 1e-7);
-  // Evaluated at (dx, dT = 20 min), against a direct propagation over T0 + dT.
+  EXPECT_LT(rel, 1e-12);
+  // Evaluated at (dx, dT = 20 min), against a direct propagation of the same discrete model.
   sk::Vec6d dx;
   dx << 5e3, 5e3, -1e3, 0.5, 0.2, 0.1;
-  const double dT = 1200.0;
-  const sk::Vec6d direct = propagate_rescaled(model, sk::Vec6d(x0 + dx), kDay + dT, steps);
+  const double dt = 1200.0;
+  const sk::Vec6d x_T0 = propagate(d, sk::Vec6d(x0 + dx), kDay, steps, true);
+  const sk::Vec6d direct = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, true);
   Eigen::VectorXd point(7);
-  point << dx, dT;
+  point << dx, dt;
   double previous = 1e300;
   for (int order = 1; order <= 5; ++order) {
     const double e =
@@ -231,6 +240,21 @@ TEST(DaFlowExpansionTimeSpan, MapInStateAndDurationMatchesDirectPropagation) {
   // In dT the series converges with a ratio of about n dT ~ 0.09 (mean motion times the offset):
   // the order-5 remainder is then below |v| dT (0.09)^5 ~ 0.2 m.
   EXPECT_LT(previous, 0.2);
+
+  // The price of the frozen environment: the same segment with the environment at the true times.
+  const sk::Vec6d true_time = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, false);
+  const double frozen_error = (direct.head<3>() - true_time.head<3>()).norm();
+  // Prediction (da/dt) dT^3 / 6, da/dt at fixed position from a central difference over the segment.
+  const sk::Vec3d r = x_T0.head<3>(), v = x_T0.tail<3>();
+  const double m = d.spacecraft.mass;
+  const auto a_at = [&](double t) { return sk::acceleration(d, sk::environment_at(d, t), r, v, m); };
+  const sk::Vec3d da_dt = (a_at(kDay + dt) - a_at(kDay)) / dt;
+  const double predicted = da_dt.norm() * dt * dt * dt / 6.0;
+  std::printf("frozen environment over dT = %.0f s: %.3e m (predicted %.3e m, da/dt %.2e m/s^3)\n",
+              dt, frozen_error, predicted, da_dt.norm());
+  // The prediction is the leading term; 50 % covers the change of da/dt along the segment (the
+  // Earth rotates 5 deg in 20 min) and the satellite's motion relative to the field.
+  EXPECT_NEAR(frozen_error, predicted, 0.5 * predicted);
 }
 
 }  // namespace
