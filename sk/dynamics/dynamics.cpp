@@ -58,6 +58,10 @@ double illumination(const Dynamics& d, const Vec3d& r, const Vec3d& r_sun) {
     case ShadowModel::Cylindrical:
       return shadow_fraction_cylindrical(r, r_sun);
     case ShadowModel::Conical:
+      // On the sunward side of the terminator plane and above 1.5 Earth radii the Earth's disc
+      // (≤ 41.8°) and the Sun's (0.27°) are ≥ 89.9° apart: fully lit, as the conical model would
+      // say, without its asin/atan2 (most evaluations of a GEO year).
+      if (r.dot(r_sun) > 0.0 && r.squaredNorm() > 2.25 * constants::earth_radius * constants::earth_radius) return 1.0;
       return shadow_fraction_conical(r, r_sun);
   }
   return 1.0;

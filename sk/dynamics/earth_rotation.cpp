@@ -60,6 +60,7 @@ EarthRotation::EarthRotation(const Epoch& begin, const Epoch& end, EarthOrientat
   const auto [j1, j2] = begin_.jd(TimeScale::TAI);
   tai_jd1_ = j1;
   tai_jd2_ = j2;
+  era_reference_ = eraEra00(tai_jd1_, tai_jd2_);
   if (!(node_spacing >= 0.0) || !std::isfinite(node_spacing)) {
     throw InputError("EarthRotation: node spacing must be finite and non-negative");
   }
@@ -84,32 +85,53 @@ EarthRotation::Node EarthRotation::node_at(const Epoch& t) const {
   return {from_erfa(rc2i), from_erfa(rpom), eop.ut1_minus_utc - t.tai_minus_utc()};
 }
 
-EarthRotationState EarthRotation::state(double seconds) const {
-  const double u = spacing_ > 0.0 ? (seconds - first_node_) / spacing_ : -1.0;
+// The interpolated Q, W and ERA at `seconds`; false when outside the node grid.
+bool EarthRotation::interpolated(double seconds, Mat3d* q, Mat3d* pm, double* era) const {
+  if (spacing_ == 0.0) return false;
+  const double u = (seconds - first_node_) / spacing_;
   const int k = static_cast<int>(std::floor(u));
-  if (spacing_ == 0.0 || k < 1 || k + 2 >= static_cast<int>(nodes_.size())) {
-    const Epoch t = begin_ + seconds;
-    return gcrf_to_itrf_exact(t, eop_ ? eop_(t) : EarthOrientationSample{});
-  }
+  if (k < 1 || k + 2 >= static_cast<int>(nodes_.size())) return false;
   // Cubic Lagrange interpolation through nodes k−1 … k+2: the largest short-period nutation terms
   // (13.66 d, ≈ 0.09″ in X) would leave ≈ 3 cm at GEO with linear interpolation over 6 h; the cubic
   // leaves 0.2 mm (measured in the unit test).
   const double w = u - k;
   const double l[4] = {-w * (w - 1.0) * (w - 2.0) / 6.0, (w + 1.0) * (w - 1.0) * (w - 2.0) / 2.0,
                        -(w + 1.0) * w * (w - 2.0) / 2.0, (w + 1.0) * w * (w - 1.0) / 6.0};
-  Mat3d q = Mat3d::Zero(), pm = Mat3d::Zero();
+  *q = Mat3d::Zero();
+  *pm = Mat3d::Zero();
   double ut1_minus_tai = 0.0;
   for (int i = 0; i < 4; ++i) {
     const Node& n = nodes_[k - 1 + i];
-    q += l[i] * n.celestial_to_intermediate;
-    pm += l[i] * n.polar_motion;
+    *q += l[i] * n.celestial_to_intermediate;
+    *pm += l[i] * n.polar_motion;
     ut1_minus_tai += l[i] * n.ut1_minus_tai;
   }
-  const double era = eraEra00(tai_jd1_, tai_jd2_ + (seconds + ut1_minus_tai) / constants::seconds_per_day);
+  // ERA is linear in UT1 (IERS 2010 eq. 5.15): from its value at the reference, without eraEra00's
+  // fmod on every call (only sin/cos of it are used; the angle grows to ~2300 rad in a year, whose
+  // rounding, 3e-13 rad, is 1e-5 m at GEO).
+  *era = era_reference_ + era_rate * (seconds + ut1_minus_tai);
+  return true;
+}
+
+EarthRotationState EarthRotation::state(double seconds) const {
+  Mat3d q, pm;
+  double era;
+  if (!interpolated(seconds, &q, &pm, &era)) {
+    const Epoch t = begin_ + seconds;
+    return gcrf_to_itrf_exact(t, eop_ ? eop_(t) : EarthOrientationSample{});
+  }
   return assemble(q, pm, era);
 }
 
-Mat3d EarthRotation::gcrf_to_itrf(double seconds) const { return state(seconds).rotation; }
+// The hot path of the gravity field (called at every derivative evaluation): the rotation only,
+// without the rate (one sincos and two 3×3 products fewer than state()).
+Mat3d EarthRotation::gcrf_to_itrf(double seconds) const {
+  Mat3d q, pm;
+  double era;
+  if (!interpolated(seconds, &q, &pm, &era)) return state(seconds).rotation;
+  return pm * (rotation_z(era) * q);
+}
+
 
 Vec3d EarthRotation::angular_velocity_gcrf(double seconds) const {
   const EarthRotationState s = state(seconds);

@@ -59,12 +59,14 @@ class EarthRotation {
     double ut1_minus_tai;             // s
   };
   Node node_at(const Epoch& t) const;
+  bool interpolated(double seconds, Mat3d* q, Mat3d* pm, double* era) const;
   Epoch begin_;
   EarthOrientationSource eop_;
   double spacing_;
   double first_node_;  // seconds after begin_ of node 0
   std::vector<Node> nodes_;
   double tai_jd1_, tai_jd2_;  // begin_ as a TAI Julian date, for the exact ERA
+  double era_reference_;      // ERA at UT1 = TAI of begin_ (numerically), rad
 };
 
 }  // namespace sk

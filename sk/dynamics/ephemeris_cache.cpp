@@ -38,14 +38,17 @@ bool CachedSunMoonEphemeris::interpolate(const std::vector<Vec3d>& nodes, const 
   const int k0 = k - (points / 2 - 1);
   if (k0 < 0 || k0 + points > static_cast<int>(nodes.size())) return false;
   const double x = u - k0;  // position in node units from node k0
+  // Lagrange weights w_i = Π_{j≠i}(x − j) / Π_{j≠i}(i − j): numerators from prefix and suffix
+  // products (no division in the hot path), denominators (−1)^(n−1−i) i! (n−1−i)! precomputed.
+  static constexpr double inv_denominator[points] = {-1.0 / 5040.0, 1.0 / 720.0, -1.0 / 240.0, 1.0 / 144.0,
+                                                     -1.0 / 144.0, 1.0 / 240.0, -1.0 / 720.0, 1.0 / 5040.0};
+  double prefix[points], suffix[points];
+  prefix[0] = 1.0;
+  for (int i = 1; i < points; ++i) prefix[i] = prefix[i - 1] * (x - (i - 1));
+  suffix[points - 1] = 1.0;
+  for (int i = points - 2; i >= 0; --i) suffix[i] = suffix[i + 1] * (x - (i + 1));
   Vec3d sum = Vec3d::Zero();
-  for (int i = 0; i < points; ++i) {
-    double w = 1.0;
-    for (int j = 0; j < points; ++j) {
-      if (j != i) w *= (x - j) / (i - j);
-    }
-    sum += w * nodes[k0 + i];
-  }
+  for (int i = 0; i < points; ++i) sum += (prefix[i] * suffix[i] * inv_denominator[i]) * nodes[k0 + i];
   *out = sum;
   return true;
 }

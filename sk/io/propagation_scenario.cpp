@@ -12,6 +12,7 @@
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
 #include "sk/env/atmosphere.hpp"
+#include "sk/dynamics/ephemeris_cache.hpp"
 #include "sk/env/ephemeris.hpp"
 #include "sk/env/gravity.hpp"
 
@@ -324,6 +325,9 @@ PropagationSetup build_propagation(const PropagationScenario& s) {
     if (f.ephemeris == "meeus") d.ephemeris = make_meeus_ephemeris();
     else if (f.ephemeris == "low-precision") d.ephemeris = make_low_precision_ephemeris();
     else d.ephemeris = make_jpl_ephemeris(f.ephemeris);
+    // Sampled every 2 h and interpolated (8-point Lagrange): far cheaper per derivative evaluation
+    // than the series or the Chebyshev records; error measured in test_ephemeris_cache.cpp.
+    d.ephemeris = std::make_shared<const CachedSunMoonEphemeris>(d.ephemeris, s.epoch, s.epoch + s.duration);
   }
   d.sun_gravity = f.sun;
   d.moon_gravity = f.moon;

@@ -1,6 +1,7 @@
 #include "sk/propagate/propagator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -93,18 +94,19 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
   // Shadow boundaries switch SRP on and off within minutes: a known kind of discontinuity. They are
   // located like events and the integration is restarted on them, so that no step straddles one
   // (an adaptive step across the penumbra is otherwise accepted or rejected by chance).
-  std::vector<std::function<double(const Epoch&, const Vec6d&)>> internal;
-  if (d.solar_radiation_pressure && d.shadow != ShadowModel::None) {
-    auto eph = d.ephemeris;
+  // One Sun position serves both conical switching functions (penumbra, umbra).
+  const std::size_t n_internal =
+      d.solar_radiation_pressure && d.shadow != ShadowModel::None ? (d.shadow == ShadowModel::Conical ? 2 : 1) : 0;
+  auto switching = [&d](const Epoch& t, const Vec6d& y) {
+    const Vec3d sun = d.ephemeris->sun(t);
     if (d.shadow == ShadowModel::Conical) {
-      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return eclipse_switching_functions(y.head<3>(), eph->sun(t)).penumbra; });
-      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return eclipse_switching_functions(y.head<3>(), eph->sun(t)).umbra; });
-    } else {
-      internal.push_back([eph](const Epoch& t, const Vec6d& y) { return cylindrical_switching_function(y.head<3>(), eph->sun(t)); });
+      const auto f = eclipse_switching_functions(y.head<3>(), sun);
+      return std::array<double, 2>{f.penumbra, f.umbra};
     }
-  }
-  std::vector<double> gi_prev(internal.size());
-  for (std::size_t i = 0; i < internal.size(); ++i) gi_prev[i] = internal[i](req.start, req.initial_state);
+    return std::array<double, 2>{cylindrical_switching_function(y.head<3>(), sun), 0.0};
+  };
+  std::array<double, 2> gi_prev{};
+  if (n_internal > 0) gi_prev = switching(req.start, req.initial_state);
 
   auto stepper = make_stepper(y0);
   double t_seg = 0.0;
@@ -123,13 +125,11 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
       double tb = stepper.t();
       // Earliest shadow boundary inside the step: the step is cut there.
       bool cut = false;
-      std::vector<double> gi_end(internal.size());
-      for (std::size_t i = 0; i < internal.size(); ++i) {
-        gi_end[i] = internal[i](req.start + tb, orbit_part<N>(stepper.y()));
-      }
-      for (std::size_t i = 0; i < internal.size(); ++i) {
+      std::array<double, 2> gi_end{};
+      if (n_internal > 0) gi_end = switching(req.start + tb, orbit_part<N>(stepper.y()));
+      for (std::size_t i = 0; i < n_internal; ++i) {
         if ((gi_prev[i] < 0.0) != (gi_end[i] < 0.0)) {
-          auto g_at = [&](double t) { return internal[i](req.start + t, orbit_part<N>(stepper.state_at(t))); };
+          auto g_at = [&](double t) { return switching(req.start + t, orbit_part<N>(stepper.state_at(t)))[i]; };
           const double tr = find_root_brent(g_at, ta, tb, gi_prev[i], gi_end[i], settings.event_time_tolerance);
           if (tr > ta && tr < tb) {
             tb = tr;
@@ -140,8 +140,9 @@ PropagationResult run(const Dynamics& d, const IntegratorSettings& settings,
       State y_cut;
       if (cut) {
         y_cut = stepper.state_at(tb);
-        for (std::size_t i = 0; i < internal.size(); ++i) {
-          const double g = internal[i](req.start + tb, orbit_part<N>(y_cut));
+        const std::array<double, 2> g_cut = switching(req.start + tb, orbit_part<N>(y_cut));
+        for (std::size_t i = 0; i < n_internal; ++i) {
+          const double g = g_cut[i];
           // At the boundary itself, count the crossing as done when it was the one that cut.
           gi_prev[i] = (std::abs(g) < 1e-12 || (gi_prev[i] < 0.0) != (g < 0.0)) ? gi_end[i] : g;
         }
