@@ -44,6 +44,20 @@ void GeoOneDayOrder4Vars12(benchmark::State& state) {
   }
 }
 
+// Where the time goes: the same arc with the force pieces switched on one by one (range(0): 0 = field
+// only, 1 = + Sun and Moon, 2 = + SRP, the full model above).
+void GeoOneDayOrder4Vars12ByForce(benchmark::State& state) {
+  sk::Dynamics d = sk::da_flow::geo_arc_dynamics(86400.0);
+  d.sun_gravity = d.moon_gravity = state.range(0) >= 1;
+  d.solar_radiation_pressure = state.range(0) >= 2;
+  const auto ctx = sk::da::make_context(4, 12);
+  for (auto _ : state) {
+    const sk::da::DAVector map = one_day_map(d, ctx, 48);
+    benchmark::DoNotOptimize(map[0].coefficients().data());
+  }
+}
+
 }  // namespace
 
 BENCHMARK(GeoOneDayOrder4Vars12)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(GeoOneDayOrder4Vars12ByForce)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
