@@ -106,10 +106,11 @@ bool EarthRotation::interpolated(double seconds, Mat3d* q, Mat3d* pm, double* er
     *pm += l[i] * n.polar_motion;
     ut1_minus_tai += l[i] * n.ut1_minus_tai;
   }
-  // ERA is linear in UT1 (IERS 2010 eq. 5.15): from its value at the reference, without eraEra00's
-  // fmod on every call (only sin/cos of it are used; the angle grows to ~2300 rad in a year, whose
-  // rounding, 3e-13 rad, is 1e-5 m at GEO).
-  *era = era_reference_ + era_rate * (seconds + ut1_minus_tai);
+  // ERA is linear in UT1 (IERS 2010 eq. 5.15): its value at the reference plus 2π·1.00273781191135448
+  // turns per UT1 day, whole turns removed (no eraEra00 fmod per call; sincos of a reduced angle is
+  // faster). Rounding of the turn count over a year ≈ 1e-13 rad, 4e-6 m at GEO.
+  const double turns = (seconds + ut1_minus_tai) * (1.00273781191135448 / constants::seconds_per_day);
+  *era = era_reference_ + constants::two_pi * (turns - std::floor(turns));
   return true;
 }
 
