@@ -13,6 +13,7 @@
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
+#include "sk/io/atomic_file.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/io/propagation_scenario.hpp"
 #include "sk/propagate/propagator.hpp"
@@ -28,23 +29,15 @@ struct PropagateOptions {
 
 void write_longitude_latitude_csv(const std::string& path, const io::PropagationSetup& setup,
                                   const std::vector<propagate::SampledState>& samples) {
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::trunc);
-    if (!f) throw Error("cannot write " + tmp.string());
-    f << "epoch,longitude_deg,latitude_deg,radius_m\n";
-    for (const auto& s : samples) {
-      const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, s.epoch, io::eop_at(setup, s.epoch));
-      const Vec3d r = rot.rotation * s.state.head<3>();
-      const double lon = std::atan2(r.y(), r.x()) / constants::deg;
-      const double lat = std::asin(r.z() / r.norm()) / constants::deg;
-      f << fmt::format("{},{:.9f},{:.9f},{:.4f}\n", s.epoch.to_iso(TimeScale::UTC, 3), lon, lat, r.norm());
-    }
-    if (!f) throw Error("write failed: " + tmp.string());
+  std::string csv = "epoch,longitude_deg,latitude_deg,radius_m\n";
+  for (const auto& s : samples) {
+    const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, s.epoch, io::eop_at(setup, s.epoch));
+    const Vec3d r = rot.rotation * s.state.head<3>();
+    const double lon = std::atan2(r.y(), r.x()) / constants::deg;
+    const double lat = std::asin(r.z() / r.norm()) / constants::deg;
+    csv += fmt::format("{},{:.9f},{:.9f},{:.4f}\n", s.epoch.to_iso(TimeScale::UTC, 3), lon, lat, r.norm());
   }
-  std::filesystem::rename(tmp, target);
+  io::write_file_atomically(path, csv);
 }
 
 void run_propagate(const PropagateOptions& o) {

@@ -18,13 +18,6 @@ namespace sk {
 
 namespace {
 
-Mat3d from_erfa(const double r[3][3]) {
-  Mat3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
-  return m;
-}
-
 // ERFA's R3(θ) (eraRz): the passive rotation of the axes by θ about z.
 Mat3d rot_z(double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
@@ -83,7 +76,7 @@ class Chain {
     if (!bias_) {
       double rb[3][3], rp[3][3], rbp[3][3];
       eraBp00(tt_.first, tt_.second, rb, rp, rbp);
-      bias_ = from_erfa(rb);
+      bias_ = matrix_from_erfa(rb);
     }
     return *bias_;
   }
@@ -91,20 +84,20 @@ class Chain {
   Mat3d mod06() const {
     double r[3][3];
     eraPmat06(tt_.first, tt_.second, r);
-    return from_erfa(r);
+    return matrix_from_erfa(r);
   }
   // GCRF → TOD, IAU 2006/2000A (includes the frame bias).
   Mat3d tod06() const {
     double r[3][3];
     eraPnm06a(tt_.first, tt_.second, r);
-    return from_erfa(r);
+    return matrix_from_erfa(r);
   }
   // EME2000 → MOD, IAU 1976 (Lieske).
   const Mat3d& p76() {
     if (!p76_) {
       double r[3][3];
       eraPmat76(tt_.first, tt_.second, r);
-      p76_ = from_erfa(r);
+      p76_ = matrix_from_erfa(r);
     }
     return *p76_;
   }
@@ -117,7 +110,7 @@ class Chain {
     deps += eop_.deps;
     const double eps_mean = eraObl80(tt_.first, tt_.second);
     eraNumat(eps_mean, dpsi, deps, n);
-    nut80_ = from_erfa(n);
+    nut80_ = matrix_from_erfa(n);
     // The correction dψ also moves the equinox of GAST: Δ(eq. equinoxes) = dψ_corr cos ε_A.
     eqeq_correction_ = eop_.dpsi * std::cos(eps_mean);
   }
@@ -141,7 +134,7 @@ class Chain {
       double x = 0, y = 0, s = 0, r[3][3];
       eraXys06a(tt_.first, tt_.second, &x, &y, &s);
       eraC2ixys(x + eop_.dx, y + eop_.dy, s, r);
-      c2i_ = from_erfa(r);
+      c2i_ = matrix_from_erfa(r);
     }
     return *c2i_;
   }
@@ -176,13 +169,13 @@ class Chain {
   Mat3d pom() const {
     double r[3][3];
     eraPom00(eop_.xp, eop_.yp, eraSp00(tt_.first, tt_.second), r);
-    return from_erfa(r);
+    return matrix_from_erfa(r);
   }
   // PEF → ITRF of the FK5 chain and of the TEME definition: polar motion without s'.
   Mat3d pom_without_sprime() const {
     double r[3][3];
     eraPom00(eop_.xp, eop_.yp, 0.0, r);
-    return from_erfa(r);
+    return matrix_from_erfa(r);
   }
   // GCRF → TEME. TEME is defined from ITRF (SGP4 convention): x_TEME = R3(−GMST82) Wᵀ x_ITRF.
   Mat3d teme() {

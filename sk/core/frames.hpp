@@ -14,6 +14,15 @@
 
 namespace sk {
 
+// An ERFA rotation matrix (double r[3][3], row-major) as an Eigen matrix.
+inline Mat3d matrix_from_erfa(const double r[3][3]) {
+  Mat3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  return m;
+}
+
+
 enum class Frame {
   GCRF,     // Geocentric Celestial Reference Frame (ICRS axes)
   EME2000,  // mean equator and equinox of J2000 (FK5 J2000): GCRF rotated by the IAU 2000 frame bias

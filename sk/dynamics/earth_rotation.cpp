@@ -6,17 +6,12 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
+#include "sk/core/frames.hpp"
 
 namespace sk {
 
 namespace {
 
-Mat3d from_erfa(const double m[3][3]) {
-  Mat3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
 
 // dERA/dt per SI second of UT1 (IERS 2010 eq. 5.15).
 constexpr double era_rate = constants::two_pi * 1.00273781191135448 / constants::seconds_per_day;
@@ -51,7 +46,7 @@ EarthRotationState gcrf_to_itrf_exact(const Epoch& t, const EarthOrientationSamp
   const double era = eraEra00(u1, u2);
   double rpom[3][3];
   eraPom00(eop.xp, eop.yp, eraSp00(tt1, tt2), rpom);
-  return assemble(from_erfa(rc2i), from_erfa(rpom), era);
+  return assemble(matrix_from_erfa(rc2i), matrix_from_erfa(rpom), era);
 }
 
 EarthRotation::EarthRotation(const Epoch& begin, const Epoch& end, EarthOrientationSource eop,
@@ -82,7 +77,7 @@ EarthRotation::Node EarthRotation::node_at(const Epoch& t) const {
   eraC2ixys(x + eop.dx, y + eop.dy, s, rc2i);
   double rpom[3][3];
   eraPom00(eop.xp, eop.yp, eraSp00(tt1, tt2), rpom);
-  return {from_erfa(rc2i), from_erfa(rpom), eop.ut1_minus_utc - t.tai_minus_utc()};
+  return {matrix_from_erfa(rc2i), matrix_from_erfa(rpom), eop.ut1_minus_utc - t.tai_minus_utc()};
 }
 
 // The interpolated Q, W and ERA at `seconds`; false when outside the node grid.

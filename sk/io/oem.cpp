@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "sk/core/error.hpp"
+#include "sk/io/atomic_file.hpp"
 
 namespace sk::io {
 
@@ -338,20 +339,7 @@ std::string format_oem(const Oem& oem) {
 }
 
 void write_oem(const std::string& path, const Oem& oem) {
-  const std::string text = format_oem(oem);
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error("cannot write " + tmp.string());
-    f << text;
-    f.flush();
-    if (!f) throw Error("write failed: " + tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) throw Error("cannot rename " + tmp.string() + " to " + path + ": " + ec.message());
+  write_file_atomically(path, format_oem(oem));
 }
 
 }  // namespace sk::io

@@ -13,6 +13,7 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
+#include "sk/io/atomic_file.hpp"
 #include "sk/io/oem.hpp"
 
 namespace sk::io {
@@ -20,21 +21,6 @@ namespace sk::io {
 namespace {
 
 using constants::deg;
-
-// Writes via "<path>.tmp" and an atomic rename, so that readers never see half a file.
-void write_file(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) throw Error("error while writing " + tmp.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-}
 
 std::string maneuvers_csv(const sim::SimulationResults& r) {
   std::string s = "satellite,thruster,purpose,start_utc,duration_s,dv_mps,thrust_n,dir_r,dir_t,dir_n\n";
@@ -119,9 +105,9 @@ void write_results(const sim::SimulationResults& results, const std::string& dir
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error("cannot create output directory " + directory + ": " + ec.message());
-  write_file(dir / "summary.json", summary_json(results).dump(2) + "\n");
-  write_file(dir / "maneuvers.csv", maneuvers_csv(results));
-  write_file(dir / "timeline.csv", timeline_csv(results));
+  write_file_atomically(dir / "summary.json", summary_json(results).dump(2) + "\n");
+  write_file_atomically(dir / "maneuvers.csv", maneuvers_csv(results));
+  write_file_atomically(dir / "timeline.csv", timeline_csv(results));
   write_oem((dir / "ephemeris.oem").string(), ephemeris_oem(results));
 }
 
