@@ -41,6 +41,13 @@ function(sk_test_executable target)
   target_link_libraries(${target} PRIVATE ${mods} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE SK_SHARED_DATA_DIR="${SK_SHARED_DATA_DIR}"
                                                SK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${target} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120
-                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 120 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  # Labels are set by a CTest include file that runs after the discovered tests are added:
+  # gtest_discover_tests(PROPERTIES LABELS a;b) keeps only the first label of a list.
+  set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${label_file}"
+       "if(DEFINED ${target}_TESTS)\n"
+       "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
 endfunction()
