@@ -4,6 +4,8 @@
 // 14-day schedule). Writes the results contract of DESIGN.md §7 and prints a summary table.
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <iostream>
 #include <optional>
@@ -30,7 +32,8 @@ int run(const RunArguments& args) {
                                         : io::read_geo_scenario(args.scenario_file);
   sim::RunOptions options;
   options.seed = args.seed;
-  if (!args.quiet) options.progress = io::terminal_progress_bar(std::cerr);
+  // The bar redraws in place, which only makes sense on a terminal (not in a log file or CI).
+  if (!args.quiet && isatty(STDERR_FILENO)) options.progress = io::terminal_progress_bar(std::cerr);
   const sim::SimulationResults results = sim::run_simulation(scenario, options);
   const std::string dir = args.output_dir.empty() ? scenario.output.directory : args.output_dir;
   io::write_results(results, dir);
