@@ -18,22 +18,6 @@ namespace sk {
 
 namespace {
 
-// ERFA's R3(θ) (eraRz): the passive rotation of the axes by θ about z.
-Mat3d rot_z(double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  Mat3d m;
-  m << c, s, 0, -s, c, 0, 0, 0, 1;
-  return m;
-}
-
-// d R3(θ) / dθ.
-Mat3d rot_z_derivative(double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  Mat3d m;
-  m << -s, c, 0, -c, -s, 0, 0, 0, 0;
-  return m;
-}
-
 struct Rotation {
   Mat3d r;
   Mat3d rdot;
@@ -151,7 +135,7 @@ class Chain {
       if (model_ == EarthModel::IAU2006_CIO) {
         const double era = eraEra00(ut1_.first, ut1_.second);
         const double rate = era_rate_per_ut1_second * ut1_rate_factor();
-        tirf_ = Rotation{rot_z(era) * c2i(), rate * rot_z_derivative(era) * c2i()};
+        tirf_ = Rotation{rotation_z(era) * c2i(), rate * rotation_z_derivative(era) * c2i()};
       } else {
         // The Earth's angular velocity w.r.t. inertial space is the ERA rate in both chains; GAST
         // runs faster by the precession in right ascension (7e-12 rad/s), a rotation of the
@@ -160,7 +144,7 @@ class Chain {
         const double gast = gast94();
         const double rate = era_rate_per_ut1_second * ut1_rate_factor();
         const Mat3d q = tod80();
-        tirf_ = Rotation{rot_z(gast) * q, rate * rot_z_derivative(gast) * q};
+        tirf_ = Rotation{rotation_z(gast) * q, rate * rotation_z_derivative(gast) * q};
       }
     }
     return *tirf_;
@@ -182,10 +166,10 @@ class Chain {
     if (model_ == EarthModel::IAU1976_FK5) {
       // Same thing, without forming the Earth rotation: R3(GAST − GMST) · TOD.
       const double eqeq = gast94() - gmst82();
-      return rot_z(eqeq) * tod80();
+      return rotation_z(eqeq) * tod80();
     }
     const Mat3d itrf = pom() * tirf().r;
-    return rot_z(-gmst82()) * pom_without_sprime().transpose() * itrf;
+    return rotation_z(-gmst82()) * pom_without_sprime().transpose() * itrf;
   }
 
   const EopValues& eop_;

@@ -6,6 +6,7 @@
 // docs/time-and-frames.md states every convention used here.
 #pragma once
 
+#include <cmath>
 #include <string_view>
 
 #include "sk/core/eop.hpp"
@@ -13,6 +14,22 @@
 #include "sk/core/types.hpp"
 
 namespace sk {
+
+// R3(θ) (ERFA's eraRz): the passive rotation of the axes by θ about z, x' = R3(θ) x.
+inline Mat3d rotation_z(double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Mat3d m;
+  m << c, s, 0, -s, c, 0, 0, 0, 1;
+  return m;
+}
+
+// dR3(θ)/dθ.
+inline Mat3d rotation_z_derivative(double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Mat3d m;
+  m << -s, c, 0, -c, -s, 0, 0, 0, 0;
+  return m;
+}
 
 // An ERFA rotation matrix (double r[3][3], row-major) as an Eigen matrix.
 inline Mat3d matrix_from_erfa(const double r[3][3]) {

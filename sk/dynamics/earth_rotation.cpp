@@ -16,22 +16,8 @@ namespace {
 // dERA/dt per SI second of UT1 (IERS 2010 eq. 5.15).
 constexpr double era_rate = constants::two_pi * 1.00273781191135448 / constants::seconds_per_day;
 
-Mat3d rotation_z(double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  Mat3d r;
-  r << c, s, 0, -s, c, 0, 0, 0, 1;
-  return r;
-}
-
-Mat3d rotation_z_rate(double angle, double rate) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  Mat3d r;
-  r << -s, c, 0, -c, -s, 0, 0, 0, 0;
-  return rate * r;
-}
-
 EarthRotationState assemble(const Mat3d& q, const Mat3d& w, double era) {
-  return {w * rotation_z(era) * q, w * rotation_z_rate(era, era_rate) * q};
+  return {w * rotation_z(era) * q, w * (era_rate * rotation_z_derivative(era)) * q};
 }
 
 }  // namespace

@@ -1,31 +1,20 @@
 #include "sk/sim/slot_frame.hpp"
 
 #include <cmath>
-#include <erfa.h>
 
 #include "sk/core/constants.hpp"
+#include "sk/core/frames.hpp"
 #include "sk/geo/slot.hpp"
 #include "sk/orbit/synchronous.hpp"
 
 namespace sk::sim {
-
-namespace {
-// Frame rotation about z by angle a: x' = R3(a) x.
-Mat3d rot_z(double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  Mat3d m;
-  m << c, s, 0, -s, c, 0, 0, 0, 1;
-  return m;
-}
-}  // namespace
 
 SlotFrame::SlotFrame(std::shared_ptr<const EarthRotation> rotation, double slot_longitude)
     : rotation_(std::move(rotation)), slot_longitude_(slot_longitude) {}
 
 double SlotFrame::earth_rotation_angle(const Epoch& t) const {
   // The EarthRotation is built without EOP here (UT1 = UTC), so the ERA takes UT1 = UTC as well.
-  const auto [jd1, jd2] = t.jd(TimeScale::UT1, 0.0);
-  return eraEra00(jd1, jd2);
+  return sk::earth_rotation_angle(t, 0.0);
 }
 
 double SlotFrame::slot_right_ascension(const Epoch& t) const {
@@ -35,7 +24,7 @@ double SlotFrame::slot_right_ascension(const Epoch& t) const {
 Mat3d SlotFrame::gcrf_to_cirs(const Epoch& t) const {
   // R = W R3(ERA) Q with W = I (no polar motion) ⇒ Q = R3(ERA)ᵀ R.
   const Mat3d r = rotation_->gcrf_to_itrf(t - rotation_->reference());
-  return rot_z(earth_rotation_angle(t)).transpose() * r;
+  return rotation_z(earth_rotation_angle(t)).transpose() * r;
 }
 
 orbit::SynchronousElements SlotFrame::elements(const Epoch& t, const Vec6d& state_gcrf) const {
