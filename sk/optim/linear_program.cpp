@@ -1,0 +1,442 @@
+#include "sk/optim/linear_program.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <numeric>
+#include <utility>
+
+#include <coin/ClpSimplex.hpp>
+#include <coin/ClpSolve.hpp>
+#include <coin/CoinPackedMatrix.hpp>
+
+#include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
+
+namespace sk::optim {
+
+namespace {
+
+const std::string kProgramSource = "linear program";
+
+std::string variable_key(const LinearProgram& lp, int column) {
+  const std::string& name = lp.variable_name(column);
+  return name.empty() ? "variable " + std::to_string(column) : name;
+}
+
+std::string row_key(const LinearProgram& lp, int row) {
+  const std::string& name = lp.row_name(row);
+  return name.empty() ? "row " + std::to_string(row) : name;
+}
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+// A bound pair is acceptable when neither is NaN, lower ≤ upper, and neither bound shuts out every
+// real number (lower = +∞ or upper = −∞).
+const char* bound_problem(double lower, double upper) {
+  if (std::isnan(lower) || std::isnan(upper)) return "bound is NaN";
+  if (lower == infinity) return "lower bound is +infinity";
+  if (upper == -infinity) return "upper bound is -infinity";
+  if (lower > upper) return "lower bound exceeds upper bound";
+  return nullptr;
+}
+
+void check_bounds(const std::string& key, double lower, double upper) {
+  if (const char* problem = bound_problem(lower, upper))
+    throw InputError(kProgramSource, 0, key,
+                     std::string(problem) + " (lower " + number(lower) + ", upper " +
+                         number(upper) + ")");
+}
+
+void validate(const LinearProgram& lp) {
+  for (int j = 0; j < lp.variables(); ++j) {
+    const auto sj = static_cast<std::size_t>(j);
+    check_bounds(variable_key(lp, j), lp.column_lower()[sj], lp.column_upper()[sj]);
+    if (!std::isfinite(lp.costs()[sj]))
+      throw InputError(kProgramSource, 0, variable_key(lp, j),
+                       "cost is not finite (" + number(lp.costs()[sj]) + ")");
+  }
+  for (int i = 0; i < lp.rows(); ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    check_bounds(row_key(lp, i), lp.row_lower()[si], lp.row_upper()[si]);
+  }
+  const auto& rows = lp.triplet_rows();
+  const auto& columns = lp.triplet_columns();
+  const auto& values = lp.triplet_values();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const int i = rows[k];
+    const int j = columns[k];
+    if (i < 0 || i >= lp.rows())
+      throw InputError(kProgramSource, 0, "coefficient " + std::to_string(k),
+                       "row index " + std::to_string(i) + " out of range [0, " +
+                           std::to_string(lp.rows()) + ")");
+    if (j < 0 || j >= lp.variables())
+      throw InputError(kProgramSource, 0, "coefficient " + std::to_string(k),
+                       "column index " + std::to_string(j) + " out of range [0, " +
+                           std::to_string(lp.variables()) + ")");
+    if (!std::isfinite(values[k]))
+      throw InputError(kProgramSource, 0, row_key(lp, i) + " / " + variable_key(lp, j),
+                       "coefficient is not finite (" + number(values[k]) + ")");
+  }
+}
+
+double to_clp_bound(double bound) {
+  if (bound == infinity) return COIN_DBL_MAX;
+  if (bound == -infinity) return -COIN_DBL_MAX;
+  return bound;
+}
+
+// Column-ordered (compressed sparse column) copy of the triplets with repeated (row, column)
+// entries summed, built by a counting sort over columns in O(nonzeros) plus a sort of each
+// column's few entries by row.
+struct ColumnMatrix {
+  std::vector<CoinBigIndex> start;
+  std::vector<int> length;
+  std::vector<int> row_index;
+  std::vector<double> value;
+};
+
+ColumnMatrix column_matrix(const LinearProgram& lp) {
+  const auto n_columns = static_cast<std::size_t>(lp.variables());
+  const auto& rows = lp.triplet_rows();
+  const auto& columns = lp.triplet_columns();
+  const auto& values = lp.triplet_values();
+  const std::size_t n = values.size();
+
+  std::vector<CoinBigIndex> start(n_columns + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) ++start[static_cast<std::size_t>(columns[k]) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+
+  std::vector<std::pair<int, double>> entries(n);
+  std::vector<CoinBigIndex> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto j = static_cast<std::size_t>(columns[k]);
+    entries[static_cast<std::size_t>(fill[j]++)] = {rows[k], values[k]};
+  }
+
+  ColumnMatrix m;
+  m.start.assign(n_columns + 1, 0);
+  m.length.assign(n_columns, 0);
+  m.row_index.reserve(n);
+  m.value.reserve(n);
+  for (std::size_t j = 0; j < n_columns; ++j) {
+    auto first = entries.begin() + start[j];
+    auto last = entries.begin() + start[j + 1];
+    std::sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+    m.start[j] = static_cast<CoinBigIndex>(m.value.size());
+    for (auto it = first; it != last;) {
+      const int row = it->first;
+      double sum = 0.0;
+      for (; it != last && it->first == row; ++it) sum += it->second;
+      // Exact cancellations are dropped: CLP gains nothing from stored zeros.
+      if (sum != 0.0) {
+        m.row_index.push_back(row);
+        m.value.push_back(sum);
+      }
+    }
+    m.length[j] = static_cast<int>(static_cast<CoinBigIndex>(m.value.size()) - m.start[j]);
+  }
+  m.start[n_columns] = static_cast<CoinBigIndex>(m.value.size());
+  return m;
+}
+
+// A stored status can name a bound the new program no longer has (its bounds changed between
+// cycles); move such a nonbasic variable to a bound that exists so that CLP starts from a
+// consistent point.
+ClpSimplex::Status consistent_status(ClpSimplex::Status status, double lower, double upper) {
+  const bool has_lower = lower > -COIN_DBL_MAX;
+  const bool has_upper = upper < COIN_DBL_MAX;
+  switch (status) {
+    case ClpSimplex::basic:
+      return status;
+    case ClpSimplex::atUpperBound:
+      if (has_upper) return status;
+      return has_lower ? ClpSimplex::atLowerBound : ClpSimplex::isFree;
+    case ClpSimplex::atLowerBound:
+    case ClpSimplex::isFixed:
+      if (has_lower) return ClpSimplex::atLowerBound;
+      return has_upper ? ClpSimplex::atUpperBound : ClpSimplex::isFree;
+    case ClpSimplex::isFree:
+    case ClpSimplex::superBasic:
+    default:
+      if (has_lower) return ClpSimplex::atLowerBound;
+      return has_upper ? ClpSimplex::atUpperBound : ClpSimplex::isFree;
+  }
+}
+
+LpStatus status_from_clp(int problem_status) {
+  switch (problem_status) {
+    case 0: return LpStatus::optimal;
+    case 1: return LpStatus::infeasible;
+    case 2: return LpStatus::unbounded;
+    case 3: return LpStatus::iteration_limit;  // iteration or time limit
+    default: return LpStatus::failed;
+  }
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// LinearProgram
+
+int LinearProgram::add_variable(double lower, double upper, double cost, std::string name) {
+  column_lower_.push_back(lower);
+  column_upper_.push_back(upper);
+  cost_.push_back(cost);
+  column_names_.push_back(std::move(name));
+  return variables() - 1;
+}
+
+int LinearProgram::add_row(double lower, double upper, std::string name) {
+  row_lower_.push_back(lower);
+  row_upper_.push_back(upper);
+  row_names_.push_back(std::move(name));
+  return rows() - 1;
+}
+
+void LinearProgram::add_coefficient(int row, int column, double value) {
+  // Indices are checked by LpSolver::solve (once, for all triplets), so that assembling a large
+  // program stays a plain append.
+  rows_.push_back(row);
+  columns_.push_back(column);
+  values_.push_back(value);
+}
+
+void LinearProgram::reserve(int variables, int rows, long nonzeros) {
+  const auto nv = static_cast<std::size_t>(std::max(variables, 0));
+  const auto nr = static_cast<std::size_t>(std::max(rows, 0));
+  const auto nz = static_cast<std::size_t>(std::max(nonzeros, 0L));
+  column_lower_.reserve(nv);
+  column_upper_.reserve(nv);
+  cost_.reserve(nv);
+  column_names_.reserve(nv);
+  row_lower_.reserve(nr);
+  row_upper_.reserve(nr);
+  row_names_.reserve(nr);
+  rows_.reserve(nz);
+  columns_.reserve(nz);
+  values_.reserve(nz);
+}
+
+void LinearProgram::set_cost(int column, double cost) {
+  if (column < 0 || column >= variables())
+    throw InputError(kProgramSource, 0, "variable " + std::to_string(column),
+                     "set_cost: no such variable (program has " + std::to_string(variables()) +
+                         ")");
+  cost_[static_cast<std::size_t>(column)] = cost;
+}
+
+void LinearProgram::set_variable_bounds(int column, double lower, double upper) {
+  if (column < 0 || column >= variables())
+    throw InputError(kProgramSource, 0, "variable " + std::to_string(column),
+                     "set_variable_bounds: no such variable (program has " +
+                         std::to_string(variables()) + ")");
+  column_lower_[static_cast<std::size_t>(column)] = lower;
+  column_upper_[static_cast<std::size_t>(column)] = upper;
+}
+
+void LinearProgram::set_row_bounds(int row, double lower, double upper) {
+  if (row < 0 || row >= rows())
+    throw InputError(kProgramSource, 0, "row " + std::to_string(row),
+                     "set_row_bounds: no such row (program has " + std::to_string(rows()) + ")");
+  row_lower_[static_cast<std::size_t>(row)] = lower;
+  row_upper_[static_cast<std::size_t>(row)] = upper;
+}
+
+const char* to_string(LpStatus status) {
+  switch (status) {
+    case LpStatus::optimal: return "optimal";
+    case LpStatus::infeasible: return "infeasible";
+    case LpStatus::unbounded: return "unbounded";
+    case LpStatus::iteration_limit: return "iteration limit";
+    case LpStatus::failed: return "failed";
+  }
+  return "unknown";
+}
+
+// ---------------------------------------------------------------------------------------------
+// LpSolver
+
+// Optimal basis of the last solve: CLP's status byte per column then per row.
+struct LpSolver::Basis {
+  int rows = 0;
+  int columns = 0;
+  std::vector<unsigned char> status;
+};
+
+LpSolver::LpSolver(LpSolverOptions options) : options_(options) {}
+LpSolver::~LpSolver() = default;
+LpSolver::LpSolver(LpSolver&&) noexcept = default;
+LpSolver& LpSolver::operator=(LpSolver&&) noexcept = default;
+
+void LpSolver::reset_basis() { basis_.reset(); }
+
+namespace {
+
+void load(ClpSimplex& model, const LinearProgram& lp) {
+  const ColumnMatrix m = column_matrix(lp);
+  const CoinPackedMatrix matrix(true, lp.rows(), lp.variables(), m.start.back(), m.value.data(),
+                                m.row_index.data(), m.start.data(), m.length.data());
+  std::vector<double> column_lower(lp.column_lower()), column_upper(lp.column_upper());
+  std::vector<double> row_lower(lp.row_lower()), row_upper(lp.row_upper());
+  for (auto* bounds : {&column_lower, &column_upper, &row_lower, &row_upper})
+    for (double& b : *bounds) b = to_clp_bound(b);
+  model.loadProblem(matrix, column_lower.data(), column_upper.data(), lp.costs().data(),
+                    row_lower.data(), row_upper.data());
+}
+
+void configure(ClpSimplex& model, const LpSolverOptions& options) {
+  model.setLogLevel(options.log_level);
+  model.setPrimalTolerance(options.primal_tolerance);
+  model.setDualTolerance(options.dual_tolerance);
+  model.setMaximumIterations(options.max_iterations);
+  if (options.max_seconds > 0.0) model.setMaximumSeconds(options.max_seconds);
+}
+
+// Cold solve from CLP's slack basis (or through presolve / the barrier with crossover).
+void solve_cold(ClpSimplex& model, const LpSolverOptions& options) {
+  using Method = LpSolverOptions::Method;
+  if (options.method == Method::barrier || options.presolve) {
+    ClpSolve how;
+    how.setPresolveType(options.presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
+    switch (options.method) {
+      case Method::dual_simplex: how.setSolveType(ClpSolve::useDual); break;
+      case Method::primal_simplex: how.setSolveType(ClpSolve::usePrimal); break;
+      case Method::barrier: how.setSolveType(ClpSolve::useBarrier); break;
+    }
+    model.initialSolve(how);
+    return;
+  }
+  if (options.method == Method::primal_simplex)
+    model.primal(0);
+  else
+    model.dual(0);
+}
+
+// Simplex from the stored basis. After a right-hand-side change the old basis stays dual feasible,
+// which is the dual simplex's natural start; after a cost change it stays primal feasible, the
+// primal simplex's. The barrier has no use for a basis, so its warm start is the dual simplex.
+void solve_warm(ClpSimplex& model, const LpSolverOptions& options) {
+  if (options.method == LpSolverOptions::Method::primal_simplex)
+    model.primal(0);
+  else
+    model.dual(0);
+}
+
+void install_basis(ClpSimplex& model, const std::vector<unsigned char>& status) {
+  model.copyinStatus(status.data());
+  const double* column_lower = model.columnLower();
+  const double* column_upper = model.columnUpper();
+  const double* row_lower = model.rowLower();
+  const double* row_upper = model.rowUpper();
+  for (int j = 0; j < model.numberColumns(); ++j)
+    model.setColumnStatus(j, consistent_status(model.getColumnStatus(j), column_lower[j],
+                                               column_upper[j]));
+  for (int i = 0; i < model.numberRows(); ++i)
+    model.setRowStatus(i, consistent_status(model.getRowStatus(i), row_lower[i], row_upper[i]));
+}
+
+bool all_finite(const double* values, int n) {
+  for (int k = 0; k < n; ++k)
+    if (!std::isfinite(values[k])) return false;
+  return true;
+}
+
+LpSolution extract(const ClpSimplex& model) {
+  LpSolution solution;
+  solution.status = status_from_clp(model.problemStatus());
+  solution.iterations = model.numberIterations();
+  const int n = model.numberColumns();
+  const int m = model.numberRows();
+  const double* x = model.primalColumnSolution();
+  const double* activity = model.primalRowSolution();
+  const double* duals = model.dualRowSolution();
+  if (solution.status == LpStatus::optimal &&
+      !(all_finite(x, n) && all_finite(activity, m) && all_finite(duals, m) &&
+        std::isfinite(model.objectiveValue())))
+    solution.status = LpStatus::failed;  // never hand on a NaN as an optimum
+  solution.x = Eigen::Map<const Eigen::VectorXd>(x, n);
+  solution.row_activity = Eigen::Map<const Eigen::VectorXd>(activity, m);
+  solution.row_duals = Eigen::Map<const Eigen::VectorXd>(duals, m);
+  solution.objective = model.objectiveValue();
+  return solution;
+}
+
+}  // namespace
+
+LpSolution LpSolver::solve(const LinearProgram& program) {
+  validate(program);
+
+  const bool shape_matches = basis_ && basis_->rows == program.rows() &&
+                             basis_->columns == program.variables();
+  const bool try_warm = options_.warm_start && shape_matches;
+
+  LpSolution solution;
+  if (try_warm) {
+    ClpSimplex model;
+    configure(model, options_);
+    load(model, program);
+    install_basis(model, basis_->status);
+    solve_warm(model, options_);
+    solution = extract(model);
+    solution.warm_started = true;
+    if (solution.status == LpStatus::optimal) {
+      std::copy(model.statusArray(), model.statusArray() + program.variables() + program.rows(),
+                basis_->status.begin());
+      return solution;
+    }
+    // A warm start must not change the verdict: anything but an optimum found from the old basis
+    // (infeasible, unbounded, limits, numerical trouble) is confirmed by a cold solve.
+  }
+
+  ClpSimplex model;
+  configure(model, options_);
+  load(model, program);
+  solve_cold(model, options_);
+  const int warm_iterations = try_warm ? solution.iterations : 0;
+  solution = extract(model);
+  solution.iterations += warm_iterations;
+  if (solution.status == LpStatus::optimal && model.statusArray() != nullptr) {
+    if (!basis_) basis_ = std::make_unique<Basis>();
+    basis_->rows = program.rows();
+    basis_->columns = program.variables();
+    basis_->status.assign(model.statusArray(),
+                          model.statusArray() + program.variables() + program.rows());
+  } else {
+    basis_.reset();
+  }
+  return solution;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Polygonal approximation of a 2-norm window
+
+PolygonWindow inscribed_polygon(int sides) {
+  if (sides < 3)
+    throw InputError(kProgramSource, 0, "polygon sides",
+                     "an inscribed polygon needs at least 3 sides, got " + std::to_string(sides));
+  PolygonWindow polygon;
+  polygon.normals.reserve(static_cast<std::size_t>(sides));
+  for (int j = 0; j < sides; ++j) {
+    const double angle = constants::two_pi * j / sides;
+    polygon.normals.emplace_back(std::cos(angle), std::sin(angle));
+  }
+  polygon.offset_factor = std::cos(constants::pi / sides);
+  return polygon;
+}
+
+double inscribed_polygon_conservativeness(int sides) {
+  if (sides < 3)
+    throw InputError(kProgramSource, 0, "polygon sides",
+                     "an inscribed polygon needs at least 3 sides, got " + std::to_string(sides));
+  // 1 − cos x = 2 sin²(x/2) keeps full precision for many sides.
+  const double half = 0.5 * constants::pi / sides;
+  return 2.0 * std::sin(half) * std::sin(half);
+}
+
+}  // namespace sk::optim
