@@ -1,0 +1,149 @@
+// The convex planner (seed-002 Problems 4.6/4.7) on problems whose optimum is known in closed form:
+// the impulsive minimum-ΔV corrections of inclination (eq. 4.1, n a |Δi|) and eccentricity
+// (n a |Δe| / 2 with tangential thrust), a window that cannot be met (slack reported, Problem 4.6),
+// and the inscribed-polygon windows.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
+#include "sk/geo/conventional_planner.hpp"
+#include "sk/geo/convex_planner.hpp"
+#include "sk/maneuver/thruster_layout.hpp"
+
+namespace {
+
+using sk::Epoch;
+using sk::Vec3d;
+using sk::Vec6d;
+
+const double n_geo = sk::constants::earth_sidereal_rate;
+const double a_geo = sk::geo::geostationary_radius();
+const double v_geo = n_geo * a_geo;
+const Epoch t0 = Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0);
+
+sk::geo::SlotCentreEnvironment unperturbed(double alpha0 = 0.3) {
+  sk::geo::SlotCentreEnvironment env;
+  env.slot_right_ascension = [=](const Epoch& t) { return alpha0 + n_geo * (t - t0); };
+  env.perturbing_acceleration_rtn = [](const Epoch&) { return Vec3d::Zero(); };
+  env.n_geo = n_geo;
+  env.a_geo = a_geo;
+  return env;
+}
+
+sk::geo::ConvexProblem one_day_problem() {
+  sk::geo::ConvexProblem p;
+  p.start = t0;
+  p.step = 1080.0;
+  p.steps = 80;  // one day
+  p.constraint_enforcement_ratio = 10;
+  p.thrusters = sk::maneuver::reference_layout(10.0, 0.1, 290.0);
+  p.mass = 3000.0;
+  p.mean_elements = false;
+  return p;
+}
+
+// Largest ΔV factor of the ZOH discretisation against the impulsive optimum: each interval of arc
+// Δα = n h delivers a fraction sinc(Δα/2) of its Δv along its centre direction (eq. 4.56, loss
+// 2.3e-4 at 1,080 s), and an ideal direction between two interval centres is reached by the two
+// neighbours at a further cost 1/cos(Δα/2) (7.7e-4): at most 1/(sinc · cos) ≈ 1 + 1.0e-3.
+double zoh_factor(double h) {
+  const double arc = n_geo * h;
+  return 1.0 / (2.0 * std::sin(0.5 * arc) / arc * std::cos(0.5 * arc));
+}
+
+TEST(ConvexPlanner, InclinationCorrectionCostsNaDeltaI) {
+  auto p = one_day_problem();
+  p.initial_elements << 0.0, 0.0, 0.0, 8.8e-4, -1.2e-4, 0.0;
+  p.final_targets.inclination = [](const Epoch&) { return Eigen::Vector2d::Zero(); };
+  sk::geo::ConvexPlanner planner;
+  const auto s = planner.solve(p, unperturbed());
+  ASSERT_EQ(s.status, sk::optim::LpStatus::optimal);
+  const double bound = v_geo * std::hypot(8.8e-4, 1.2e-4);  // eq. (4.1)
+  EXPECT_GE(s.delta_v, bound * (1.0 - 1e-9));
+  EXPECT_LE(s.delta_v, bound * zoh_factor(1080.0) * (1.0 + 1e-6));
+  EXPECT_NEAR(s.delta_v_ew, 0.0, 1e-9);
+  EXPECT_TRUE(s.slacks.empty());
+  const Vec6d& x = s.predicted_elements.back();
+  EXPECT_NEAR(x(3), 0.0, 1e-9);
+  EXPECT_NEAR(x(4), 0.0, 1e-9);
+}
+
+TEST(ConvexPlanner, EccentricityCorrectionCostsHalfNaDeltaE) {
+  auto p = one_day_problem();
+  p.steps = 160;  // two days: room for two tangential impulses half an orbit apart
+  p.initial_elements << 0.0, 1.0e-4, -0.6e-4, 0.0, 0.0, 0.0;
+  p.final_targets.eccentricity = [](const Epoch&) { return Eigen::Vector2d::Zero(); };
+  p.final_targets.delta_n = 0.0;  // ΔL free
+  sk::geo::ConvexPlanner planner;
+  const auto s = planner.solve(p, unperturbed());
+  ASSERT_EQ(s.status, sk::optim::LpStatus::optimal);
+  const double bound = 0.5 * v_geo * std::hypot(1.0e-4, 0.6e-4);
+  EXPECT_GE(s.delta_v, bound * (1.0 - 1e-9));
+  EXPECT_LE(s.delta_v, bound * zoh_factor(1080.0) * (1.0 + 1e-6));
+  EXPECT_NEAR(s.delta_v_ns, 0.0, 1e-9);
+  EXPECT_NEAR(s.predicted_elements.back()(1), 0.0, 1e-10);
+  EXPECT_NEAR(s.predicted_elements.back()(0), 0.0, 1e-14);
+}
+
+// Problem 4.6: a window no thrust can meet still returns the optimum with the violation reported.
+TEST(ConvexPlanner, InfeasibleWindowIsSlackedAndReported) {
+  auto p = one_day_problem();
+  p.initial_elements << 0.0, 0.0, 0.0, 8.8e-4, 0.0, 0.0;
+  sk::geo::CircleWindow w;
+  w.radius = 1e-4;
+  p.path.inclination = w;
+  p.allowed = [](int, const Epoch&) { return false; };  // nothing may fire
+  sk::geo::ConvexPlanner planner;
+  const auto s = planner.solve(p, unperturbed());
+  ASSERT_EQ(s.status, sk::optim::LpStatus::optimal);
+  EXPECT_EQ(s.delta_v, 0.0);
+  ASSERT_EQ(s.slacks.size(), 8u);  // every enforced node
+  // Normalised hinge: ‖i‖/r / cos(π/M) − 1 = 8.8 / cos(π/32) − 1.
+  for (const auto& r : s.slacks) {
+    EXPECT_EQ(r.constraint, "path i");
+    EXPECT_NEAR(r.value, 8.8 / std::cos(sk::constants::pi / 32.0) - 1.0, 1e-7);
+  }
+}
+
+// A window that thrust can meet: inclination kept inside the polygon at every enforced node, the
+// drift of a constant normal acceleration being pushed back.
+TEST(ConvexPlanner, PathWindowHeldAgainstDrift) {
+  auto p = one_day_problem();
+  p.steps = 240;  // three days
+  auto env = unperturbed();
+  // A normal acceleration rotating with α gives a secular i drift of u/(na) per second along
+  // (cos α₀, sin α₀) — like the luni-solar drift, but 40 times faster.
+  env.perturbing_acceleration_rtn = [env](const Epoch& t) {
+    return Vec3d(0.0, 0.0, 4e-7 * std::cos(env.slot_right_ascension(t) - 0.3));
+  };
+  sk::geo::CircleWindow w;
+  w.radius = 5e-5;
+  p.path.inclination = w;
+  sk::geo::ConvexPlanner planner;
+  const auto s = planner.solve(p, env);
+  ASSERT_EQ(s.status, sk::optim::LpStatus::optimal);
+  EXPECT_TRUE(s.slacks.empty());
+  for (int k = 10; k <= p.steps; k += 10) {
+    const Vec6d& x = s.predicted_elements[static_cast<std::size_t>(k)];
+    EXPECT_LE(std::hypot(x(3), x(4)), 5e-5 * (1.0 + 1e-9)) << "node " << k;
+  }
+  // The drift over 3 days is 0.5 · 4e-7/(na) · 3 d in i; cancelling it needs about n a times the
+  // part beyond the window, i.e. between (drift − 2r) and drift in n a units.
+  const double drift = 0.5 * 4e-7 / v_geo * 3.0 * 86400.0;
+  EXPECT_GT(s.delta_v, v_geo * (drift - 2.0 * w.radius) * 0.999);
+  EXPECT_LT(s.delta_v, v_geo * drift * 1.001);
+}
+
+TEST(ConvexPlanner, RejectsInconsistentProblems) {
+  auto p = one_day_problem();
+  p.steps = 85;  // not a multiple of the CER
+  sk::geo::ConvexPlanner planner;
+  EXPECT_THROW(planner.solve(p, unperturbed()), sk::InputError);
+  p = one_day_problem();
+  p.mean_elements = true;  // without an o2m map
+  EXPECT_THROW(planner.solve(p, unperturbed()), sk::InputError);
+}
+
+}  // namespace
