@@ -25,15 +25,17 @@ const ContextPtr& common_context(const DA& a, const DA& b) {
 // degrees respect both operands' degree bounds and the truncation order; the inner loop runs over a
 // contiguous block of b's low-half monomials and scatters into r through the low-half addition table
 // (index(e_a + e_b) = base[hi_a + hi_b] + add_lo[lo_a][lo_b]). Zero coefficients of a are skipped.
+//
+// o is the highest degree of the result that is wanted (the truncation order, or less when the caller
+// knows that higher terms will be dropped later, as inside Horner's scheme).
 void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
-                     int bmin, int bmax, double* r) {
-  const int o = ctx.order();
+                     int bmin, int bmax, double* r, int o) {
   const Context::Half& L = ctx.lo();
   const Context::Half& H = ctx.hi();
   if (amin + bmin > o) return;
   for (int ha = 0; ha < H.count; ++ha) {
     const int dha = H.degree[ha];
-    if (dha > amax) break;
+    if (dha > amax || dha > o) break;
     const int la_deg_min = std::max(0, amin - dha);
     const int la_deg_max = amax - dha;
     const double* a_block = pa + ctx.block_base(ha);
@@ -66,13 +68,14 @@ void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, c
 
 // The same product through the full table of exponent sums (Context::pair_row), for algebras small
 // enough to have one: b is first gathered into degree order so that each row is one long loop.
+// The gather buffer is per thread and reused (one allocation per thread instead of one per product).
 void multiply_kernel_pairs(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
-                           int bmin, int bmax, double* r) {
-  const int o = ctx.order();
+                           int bmin, int bmax, double* r, int o) {
   if (amin + bmin > o) return;
   const std::span<const int> order = ctx.by_degree();
   const int nb = ctx.degree_begin(std::min(o, bmax) + 1);
-  std::vector<double> b_by_degree(nb);
+  thread_local std::vector<double> b_by_degree;
+  if (b_by_degree.size() < std::size_t(nb)) b_by_degree.resize(nb);
   for (int m = 0; m < nb; ++m) b_by_degree[m] = pb[order[m]];
   const double* __restrict bp = b_by_degree.data();
   const int jb = ctx.degree_begin(bmin);
@@ -103,6 +106,26 @@ void multiply_kernel_pairs(const Context& ctx, const double* pa, int amin, int a
       for (int m = jb; m < je; ++m) r[row[m]] += c * bp[m];
     }
   }
+}
+
+// a * b with every term of degree > max_degree dropped (max_degree <= order); both operands belong
+// to one context. The terms it keeps are summed in the same order as in the full product, so they are
+// bit-identical to it. a_drives: which operand drives the outer loops (the order of summation).
+DA multiply_truncated(const DA& a, const DA& b, int max_degree, bool a_drives) {
+  const ContextPtr& ctx = a.context();
+  DA r = DA::zeros(ctx);
+  const DA& outer = a_drives ? a : b;
+  const DA& inner = a_drives ? b : a;
+  (ctx->has_pair_table() ? multiply_kernel_pairs : multiply_kernel)(
+      *ctx, outer.coefficients().data(), outer.min_degree(), outer.max_degree(),
+      inner.coefficients().data(), inner.min_degree(), inner.max_degree(),
+      r.mutable_coefficients().data(), max_degree);
+  const int lo = a.min_degree() + b.min_degree();
+  if (lo > max_degree)
+    r.set_degree_bounds(0, 0);
+  else
+    r.set_degree_bounds(lo, std::min(max_degree, a.max_degree() + b.max_degree()));
+  return r;
 }
 
 Series series_div(const Series& x, const Series& y) {
@@ -369,21 +392,29 @@ DA& DA::operator/=(double b) {
 DA operator*(const DA& a, const DA& b) {
   if (!a.context_) return b * a.constant_;
   if (!b.context_) return a * b.constant_;
-  const ContextPtr& ctx = common_context(a, b);
-  DA r = DA::zeros(ctx);
-  const int o = ctx->order();
+  common_context(a, b);
   // The operand of lower degree drives the outer loops: a linear factor then costs one pass over
   // the other operand instead of many short inner loops.
-  const DA& outer = a.max_deg_ <= b.max_deg_ ? a : b;
-  const DA& inner = a.max_deg_ <= b.max_deg_ ? b : a;
-  (ctx->has_pair_table() ? multiply_kernel_pairs : multiply_kernel)(*ctx, outer.coeffs_.data(), outer.min_deg_, outer.max_deg_, inner.coeffs_.data(),
-                  inner.min_deg_, inner.max_deg_, r.coeffs_.data());
-  const int lo = a.min_deg_ + b.min_deg_;
-  if (lo > o)
-    r.set_degree_bounds(0, 0);
-  else
-    r.set_degree_bounds(lo, std::min(o, a.max_deg_ + b.max_deg_));
-  return r;
+  return multiply_truncated(a, b, a.order(), a.max_deg_ <= b.max_deg_);
+}
+
+void add_multiple(DA& y, double s, const DA& x) {
+  if (!x.context()) {
+    y += s * x.cons();
+    return;
+  }
+  if (!y.context()) {
+    const double c = y.cons();
+    y = x * s;
+    y += c;
+    return;
+  }
+  common_context(y, x);
+  double* __restrict r = y.mutable_coefficients().data();
+  const double* __restrict px = x.coefficients().data();
+  const std::size_t n = x.coefficients().size();
+  for (std::size_t k = 0; k < n; ++k) r[k] += s * px[k];
+  y.set_degree_bounds(std::min(y.min_degree(), x.min_degree()), std::max(y.max_degree(), x.max_degree()));
 }
 
 DA operator+(const DA& a) { return a; }
@@ -417,11 +448,17 @@ DA compose_univariate(const DA& a, std::span<const double> f) {
   d.mutable_coefficients()[0] = 0.0;
   d.set_degree_bounds(std::max(1, a.min_degree()), a.max_degree());
   if (d.max_degree() < 1) return DA(a.context(), f[0]);
-  // Horner: r = f_o; r = r d + f_k for k = o-1 .. 0.
+  // Horner: r = f_o; r = r d + f_k for k = o-1 .. 0. The partial sum of level k is multiplied by d
+  // (no constant term) k more times, so only its terms of degree <= o - k can reach the result: each
+  // product is truncated there. Same result bit for bit, about a third of the work at order 4.
+  // The outer loops are chosen by the degree r would have untruncated (r_degree), as the plain
+  // product would choose them, which keeps the order of summation.
   DA r = d * f[o];
   r += f[o - 1];
+  int r_degree = d.max_degree();
   for (int k = o - 2; k >= 0; --k) {
-    r = r * d;
+    r = multiply_truncated(r, d, o - k, r_degree <= d.max_degree());
+    r_degree = std::min(o, r_degree + d.max_degree());
     r += f[k];
   }
   return r;

@@ -135,6 +135,10 @@ inline bool operator<=(double a, const DA& b) { return a <= b.cons(); }
 inline bool operator>(double a, const DA& b) { return a > b.cons(); }
 inline bool operator>=(double a, const DA& b) { return a >= b.cons(); }
 
+// y += s x in one pass over the coefficients (no temporary); the same roundings as y += s * x. The
+// Runge-Kutta stage sums use it through the customisation point of sk/dynamics/scalar_value.hpp.
+void add_multiple(DA& y, double s, const DA& x);
+
 // Constant part; the double overloads make generic code uniform.
 inline double cons(const DA& a) { return a.cons(); }
 inline double cons(double a) { return a; }

@@ -8,4 +8,8 @@ namespace sk {
 
 inline double scalar_value(double x) { return x; }
 
+// y += s x: the Runge-Kutta stage sums call it per component (unqualified) so that the DA type can
+// accumulate in place instead of building a scaled temporary for every term.
+inline void add_multiple(double& y, double s, double x) { y += s * x; }
+
 }  // namespace sk

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Core>
+
 #include "sk/core/error.hpp"
 #include "sk/dynamics/scalar_value.hpp"
 
@@ -51,14 +53,32 @@ struct Rkf78Tableau {
                                                 41.0 / 840.0};
 };
 
+// y += s x component by component through add_multiple (scalar_value.hpp): the same roundings as the
+// Eigen expression y += s * x, without a scaled temporary per term when the scalar is a DA number.
+template <class State>
+void add_multiple_to(State& y, double s, const State& x) {
+  for (Eigen::Index i = 0; i < y.size(); ++i) add_multiple(y[i], s, x[i]);
+}
+
 // One classical RK4 step of size h.
 template <class State, class F>
 State rk4_step(F& f, double t, const State& y, double h) {
+  // y + c k as a copy of y plus one accumulation: the roundings of the written-out formula.
+  const auto plus = [&y](double c, const State& k) {
+    State z = y;
+    add_multiple_to(z, c, k);
+    return z;
+  };
   const State k1 = f(t, y);
-  const State k2 = f(t + 0.5 * h, State(y + (0.5 * h) * k1));
-  const State k3 = f(t + 0.5 * h, State(y + (0.5 * h) * k2));
-  const State k4 = f(t + h, State(y + h * k3));
-  return State(y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+  const State k2 = f(t + 0.5 * h, plus(0.5 * h, k1));
+  const State k3 = f(t + 0.5 * h, plus(0.5 * h, k2));
+  const State k4 = f(t + h, plus(h, k3));
+  // ((k1 + 2 k2) + 2 k3) + k4, the evaluation order of y + h/6 (k1 + 2 k2 + 2 k3 + k4).
+  State sum = k1;
+  add_multiple_to(sum, 2.0, k2);
+  add_multiple_to(sum, 2.0, k3);
+  sum += k4;
+  return plus(h / 6.0, sum);
 }
 
 // One RKF7(8) step of size h. Returns the 8th-order solution; the difference to the 7th-order one
@@ -72,13 +92,13 @@ State rkf78_step(F& f, double t, const State& y, double h, State* error = nullpt
   for (int i = 1; i < Tab::stages; ++i) {
     State yi = y;
     for (int j = 0; j < i; ++j) {
-      if (Tab::a[i][j] != 0.0) yi += (h * Tab::a[i][j]) * k[j];
+      if (Tab::a[i][j] != 0.0) add_multiple_to(yi, h * Tab::a[i][j], k[j]);
     }
     k[i] = f(t + Tab::c[i] * h, yi);
   }
   State y8 = y;
   for (int i = 0; i < Tab::stages; ++i) {
-    if (Tab::b8[i] != 0.0) y8 += (h * Tab::b8[i]) * k[i];
+    if (Tab::b8[i] != 0.0) add_multiple_to(y8, h * Tab::b8[i], k[i]);
   }
   if (error) {
     // b8 − b7 is non-zero only on stages 0, 10, 11, 12 (±41/840).
