@@ -111,7 +111,8 @@ void register_conjunction(CLI::App& app) {
   assess->add_option("files", args->files, "CDM files (KVN or XML)")->required()->check(CLI::ExistingFile);
   assess->add_flag("--json", args->json, "one JSON object per conjunction");
   assess->add_option("--method", args->methods,
-                     "comma-separated: foster, chan, alfano, patera, alfriend, max, max_scaled, coppola3d, montecarlo")
+                     "comma-separated: foster, chan, alfano, alfano_strips, patera, alfriend, max, max_scaled, "
+                     "coppola3d, montecarlo")
       ->capture_default_str();
   assess->add_option("--hbr", args->hbr_m, "combined hard-body radius in m (overrides the message)");
   assess->add_option("--chan-terms", args->chan_terms, "terms of Chan's series (seed-003: 4)")

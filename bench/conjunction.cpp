@@ -1,6 +1,7 @@
 // Conjunction assessment speed: Foster 2D per event, the whole data.dat screening (projection,
-// Mahalanobis distance, Foster, Chan, Alfano, Alfriend max), Monte Carlo with 1e6 samples and
-// Coppola's 3D integral. Figures go to docs/PERFORMANCE.md (docs/notes/conjunction.md).
+// Mahalanobis distance, Foster, Chan, Alfano, Alfriend max), the equal-strip Alfano series of the
+// data set's "Pc" column, Monte Carlo with 1e6 samples and Coppola's 3D integral. Figures go to
+// docs/PERFORMANCE.md (docs/notes/conjunction.md).
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -63,6 +64,19 @@ void BM_Foster2D_AllEventsEach(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long>(enc.size()));
 }
 BENCHMARK(BM_Foster2D_AllEventsEach)->Unit(benchmark::kMillisecond);
+
+// The equal-strip Alfano series (n = 100, the data set's "Pc" column) on every event.
+void BM_AlfanoStrips_AllEventsEach(benchmark::State& state) {
+  std::vector<Encounter2D> enc;
+  for (const auto& g : events()) enc.push_back(project_encounter(g).encounter);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const auto& e : enc) sum += pc_alfano_strips(e, alfano_strips_dataset);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(enc.size()));
+}
+BENCHMARK(BM_AlfanoStrips_AllEventsEach)->Unit(benchmark::kMillisecond);
 
 // The full screening of 2,170 events from states and RTN covariances.
 void BM_ScreenAllEvents(benchmark::State& state) {

@@ -162,6 +162,8 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       }
     } else if (m == "alfano") {
       a.pc["alfano"] = pc_alfano_2005(pe.encounter);
+    } else if (m == "alfano_strips") {
+      a.pc["alfano_strips"] = pc_alfano_strips(pe.encounter, alfano_strips_dataset);
     } else if (m == "patera") {
       a.pc["patera"] = pc_patera(pe.encounter);
     } else if (m == "alfriend") {
@@ -184,7 +186,8 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       a.monte_carlo = r;
     } else {
       throw InputError("unknown method '" + m +
-                       "' (foster, chan, alfano, patera, alfriend, max, max_scaled, coppola3d, montecarlo)");
+                       "' (foster, chan, alfano, alfano_strips, patera, alfriend, max, max_scaled, coppola3d, "
+                       "montecarlo)");
     }
   }
   return a;

@@ -17,7 +17,8 @@
 namespace sk::conjunction {
 
 struct AssessmentOptions {
-  std::vector<std::string> methods = {"foster", "chan", "alfano", "max"};  // also patera, alfriend, max_scaled, coppola3d, montecarlo
+  // Also: alfano_strips, patera, alfriend, max_scaled, coppola3d, montecarlo.
+  std::vector<std::string> methods = {"foster", "chan", "alfano", "max"};
   int chan_terms = 4;  // seed-003's truncation
   std::optional<double> hard_body_radius_m;  // overrides the message
   std::size_t monte_carlo_samples = 100000;

@@ -224,6 +224,27 @@ double pc_alfano_series(const PrincipalEncounter& p, int m) {
 
 double pc_alfano_2005(const Encounter2D& e) { return pc_alfano_2005(principal_axes(e)); }
 
+double pc_alfano_strips(const PrincipalEncounter& p, int strips) {
+  check_encounter(p);
+  if (strips < 2) throw InputError("Alfano strip series: at least 2 strips are needed");
+  const double r = p.hard_body_radius;
+  const double width = 2.0 * r / strips;
+  double sum = 0.0;
+  for (int i = 1; i < strips; ++i) {
+    // Nodes from the integer i(n − i) so that the chord is exact at the symmetric nodes.
+    const double y = r * (2.0 * i - strips) / strips;
+    const double half_chord = width * std::sqrt(static_cast<double>(i) * (strips - i));
+    const double dy = (y - p.y) / p.sigma_y;
+    sum += std::exp(-0.5 * dy * dy) *
+           normal_interval((-half_chord - p.x) / p.sigma_x, (half_chord - p.x) / p.sigma_x);
+  }
+  return width / (std::sqrt(2.0 * pi) * p.sigma_y) * sum;
+}
+
+double pc_alfano_strips(const Encounter2D& e, int strips) {
+  return pc_alfano_strips(principal_axes(e), strips);
+}
+
 double pc_patera(const Encounter2D& e, double rel_tol) {
   const PrincipalEncounter p = principal_axes(e);
   check_encounter(p);

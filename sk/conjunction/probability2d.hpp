@@ -1,6 +1,7 @@
 // Short-term (2D) collision probability: the integral of the encounter-plane Gaussian over the
 // hard-body disk by Foster's method (1D adaptive quadrature of the exact integral), Chan's series
-// (Chan 1997/2008, seed-003 Eq. 2.10), Alfano's 2005 series (J. Astronaut. Sci. 53(1); AAS 07-148
+// (Chan 1997/2008, seed-003 Eq. 2.10), Alfano's 2005 series (J. Astronaut. Sci. 53(1)), the
+// equal-strip form of Alfano's series behind data.dat's "Pc" column (labelled there AAS 07-148
 // Eq. 5a), Patera's line integral (Patera 2001), Alfriend et al. 1999 Eqs. 18 and 21, and the
 // PoC ↔ squared-Mahalanobis-distance threshold of seed-003 §2.3 (poc2smd).
 #pragma once
@@ -22,7 +23,8 @@ double pc_chan(const Encounter2D& e, int terms = 4);
 inline constexpr int chan_terms_seed003 = 4;
 
 // Alfano 2005 series: composite Simpson rule along the minor axis with m = ⌊5R/min(σx, σy, |b|)⌋
-// intervals, bounded to [10, 100000] (Alfano's choice; the dataset's "Pc" column).
+// intervals, bounded to [10, 100000] (Alfano's choice). Not the data set's "Pc" column (see
+// pc_alfano_strips).
 double pc_alfano_2005(const Encounter2D& e);
 double pc_alfano_2005(const PrincipalEncounter& p);
 // The same series with an explicit order m (2m Simpson panels over the half disk). Its error is
@@ -30,6 +32,19 @@ double pc_alfano_2005(const PrincipalEncounter& p);
 // strip probability is proportional to the chord (σ_y ≫ R).
 double pc_alfano_series(const PrincipalEncounter& p, int m);
 int alfano_2005_order(const PrincipalEncounter& p);
+
+// Alfano's series in its equal-strip form, the formula behind the "Pc" column of
+// /work/shared/data/conjunctions/data.dat (which labels it "Alfano, AAS 07-148, Eq. 5a"): the
+// disk diameter along the MAJOR axis of the encounter covariance is cut into n equal strips, and
+// at each of the n − 1 interior strip edges y_i = R(2i − n)/n the major-axis density is multiplied
+// by the minor-axis probability over the chord ±c_i, c_i = √(R² − y_i²):
+//   Pc ≈ (2R/n) Σ_{i=1}^{n−1} φ(y_i; y_m, σ_major)·[Φ((c_i − x_m)/σ_minor) − Φ((−c_i − x_m)/σ_minor)],
+// the trapezoid rule on the exact 1D reduction (the end values are zero). Its error comes from
+// the √ edge of the chord, O(n^{-3/2}), and is negative for a density that is smooth over the
+// disk: −1.9e-5 … −3.4e-3 relative on data.dat at n = 100. Use pc_foster for the exact value.
+inline constexpr int alfano_strips_dataset = 100;  // the n that reproduces data.dat to 3e-9
+double pc_alfano_strips(const PrincipalEncounter& p, int strips = alfano_strips_dataset);
+double pc_alfano_strips(const Encounter2D& e, int strips = alfano_strips_dataset);
 
 // Patera's line integral around the (scaled) disk boundary; trapezoid rule on the periodic
 // integrand, nodes doubled until successive values agree to rel_tol.

@@ -1,14 +1,17 @@
 // Reproduction of the 2,170 LEO conjunctions of /work/shared/data/conjunctions/data.dat
 // (arma1978/conjunction, derived from the ESA Collision Avoidance Challenge): per event the miss
-// distance, relative speed, squared Mahalanobis distance, Alfano 2005 Pc and Alfriend's Eqs. 18
-// and 21, with the worst disagreements printed; plus the seed-003 §4.1/§4.2 scalars.
+// distance, relative speed, squared Mahalanobis distance, the "Pc" column (Alfano's series in
+// its equal-strip form, n = 100) and Alfriend's Eqs. 18 and 21, with the worst disagreements
+// printed; plus the seed-003 §4.1/§4.2 scalars.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sk/conjunction/probability2d.hpp"
@@ -135,34 +138,63 @@ TEST(ConjunctionDataset, AlfanoFosterPateraAgreeOnAllEvents) {
   EXPECT_LT(alfano_vs_foster.value, 1e-3);
 }
 
-// The issue asks for Alfano Pc within 1e-3 of the data set's "Pc" column where Pc > 1e-12. This
-// does not hold, and the disagreement is in the reference column, not in our series: the column
-// lies below the exact integral (Foster = Patera = Alfano at m → ∞, agreeing to 1e-9) by a median
-// 1.06e-3 and up to 3.5e-3, while Mahalanobis distance and Alfriend's Eqs. 18/21 of the same file
-// match to 1e-9 (so covariance, projection and HBR are the same as ours). No variant of the
-// Alfano series (m = 1…200, endpoint weight 1 or 2, x₀ offset 0 or 0.015Δx, fold along either
-// principal axis) nor a Foster polar grid reproduces the column. seed-003 §4.1 saw the same on
-// event 1 (direct integral 0.1362 vs 0.13604). Kept, disabled, so the requirement stays visible;
-// see docs/notes/conjunction.md.
-TEST(ConjunctionDataset, DISABLED_AlfanoPcWithin1e3OfDatasetColumn) {
+// The issue asks for the data set's "Pc" column ("Alfano's method Eq 5a", AAS 07-148) within
+// 1e-3 relative where Pc > 1e-12. The column is Alfano's series in its equal-strip form with
+// n = 100 strips across the disk along the covariance major axis (pc_alfano_strips), not the
+// Simpson form of Alfano 2005 and not the exact integral. Found by scanning n = 2…3000 per event:
+// every event's best n is 100. The 1e-3 test is the issue's requirement; the second bound is the
+// reproduction floor: the file's 15-digit inputs give the Mahalanobis distance to 2.1e-8 (test
+// above), and a relative error δ in v moves e^{-v/2} by ½vδ, so 1e-7 allows v up to ~10 at that
+// worst δ; measured 2.7e-9 (event 1821).
+TEST(ConjunctionDataset, AlfanoStripsReproduceDatasetPcColumn) {
   int compared = 0, outside = 0;
   Worst worst;
+  std::vector<std::pair<double, int>> by_error;
   for (const Event& ev : dataset()) {
     if (ev.pc_alfano <= 1e-12) continue;
     const ProjectedEncounter p = project_encounter(ev.geometry);
-    const double r = rel(pc_alfano_2005(p.encounter), ev.pc_alfano);
+    const double r = rel(pc_alfano_strips(p.encounter, alfano_strips_dataset), ev.pc_alfano);
     worst.update(r, ev.id);
+    by_error.emplace_back(r, ev.id);
     ++compared;
     if (r > 1e-3) ++outside;
   }
-  std::printf("Alfano vs data.dat Pc: %d of %d events beyond 1e-3, worst %.3e (%d)\n", outside,
-              compared, worst.value, worst.id);
+  std::sort(by_error.rbegin(), by_error.rend());
+  std::printf("Alfano strips (n = %d) vs data.dat Pc: %d of %d events beyond 1e-3; worst:",
+              alfano_strips_dataset, outside, compared);
+  for (std::size_t k = 0; k < std::min<std::size_t>(5, by_error.size()); ++k) {
+    std::printf(" %.2e (%d)", by_error[k].first, by_error[k].second);
+  }
+  std::printf("\n");
+  EXPECT_EQ(compared, 2170);  // every event of the file has Pc > 1e-12
   EXPECT_EQ(outside, 0);
+  EXPECT_LT(worst.value, 1e-7);
 }
 
-// What the column is, measured: never above the exact integral, and below it by at most 0.4 %.
-// This characterises the reference (so that a change in the data file is noticed); it is not a
-// tolerance on our code, which is held to the exact integral above.
+// The strip count is identified, not fitted per event: one strip more or fewer moves the result
+// by ~1.5·deficit/n, i.e. up to 5e-5 relative, far above the 3e-9 agreement at n = 100. Event 1619
+// is the one with the largest deficit of the column below the exact integral.
+TEST(ConjunctionDataset, DatasetPcColumnIdentifiesOneHundredStrips) {
+  const Event* worst_event = nullptr;
+  for (const Event& ev : dataset()) {
+    if (ev.id == 1619) worst_event = &ev;
+  }
+  ASSERT_NE(worst_event, nullptr);
+  const Encounter2D e = project_encounter(worst_event->geometry).encounter;
+  const double at_99 = rel(pc_alfano_strips(e, 99), worst_event->pc_alfano);
+  const double at_100 = rel(pc_alfano_strips(e, 100), worst_event->pc_alfano);
+  const double at_101 = rel(pc_alfano_strips(e, 101), worst_event->pc_alfano);
+  std::printf("event 1619, strips 99/100/101: %.2e / %.2e / %.2e relative to the column\n", at_99,
+              at_100, at_101);
+  EXPECT_LT(at_100, 1e-7);
+  EXPECT_GT(at_99, 100.0 * at_100);
+  EXPECT_GT(at_101, 100.0 * at_100);
+}
+
+// What the column is relative to the exact integral, measured: never above it, below it by at most
+// 0.4 % — the trapezoid error of 100 strips on the √ edge of the chord. Kept so that a change of
+// the data file is noticed and to show that the column is NOT the exact probability; our exact
+// methods are held to each other above.
 TEST(ConjunctionDataset, DatasetPcColumnRelativeToExactIntegral) {
   std::vector<double> deficits;
   for (const Event& ev : dataset()) {

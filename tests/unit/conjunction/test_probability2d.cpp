@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sk/conjunction/probability2d.hpp"
+#include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 
 namespace sk::conjunction {
@@ -68,6 +69,59 @@ TEST(Probability2D, FosterAgreesWithPateraOnElongatedCovariances) {
     EXPECT_NEAR(pc_alfano_2005(e) / foster, 1.0, 1e-2) << c.bx << " " << c.by;
     EXPECT_NEAR(pc_alfano_series(p, 20000) / foster, 1.0, 1e-6) << c.bx << " " << c.by;
   }
+}
+
+TEST(Probability2D, AlfanoStripsConvergeToFosterAtOrderThreeHalves) {
+  // The equal-strip series is the trapezoid rule on Foster's 1D reduction along the major axis;
+  // the chord √(R² − y²) has a square-root edge, so the error falls as n^{-3/2}: quadrupling n
+  // divides it by 8 (measured 7.9–8.1 on these cases; checked to [6, 10]). The trapezoid
+  // under-counts the concave chord, so the error is one-signed while the minor-axis probability is
+  // smooth along the chord. Truth: Foster (1e-12 relative) and, for the centred isotropic case,
+  // the closed form 1 − exp(−R²/2σ²).
+  struct Case { double bx, by, sxx, syy, sxy, r; };
+  const Case smooth_cases[] = {
+      {21.351, -37.519, 721.757, 5192.010, -75.798, 29.71},  // seed-003 LEO event 1 (m, m²)
+      {100.0, 300.0, 100.0, 90000.0, 1000.0, 10.0},
+      {-400.0, 20.0, 2500.0, 2.25e6, -3e4, 15.0},
+      {0.0, 0.0, 1e4, 1e4, 0.0, 10.0},
+  };
+  for (const Case& c : smooth_cases) {
+    const Encounter2D e = make(c.bx, c.by, c.sxx, c.syy, c.sxy, c.r);
+    const double exact = (c.bx == 0.0 && c.by == 0.0 && c.sxx == c.syy && c.sxy == 0.0)
+                             ? -std::expm1(-0.5 * c.r * c.r / c.sxx)
+                             : pc_foster(e);
+    const double error_400 = 1.0 - pc_alfano_strips(e, 400) / exact;
+    const double error_1600 = 1.0 - pc_alfano_strips(e, 1600) / exact;
+    EXPECT_GT(error_1600, 0.0) << c.bx << " " << c.by;
+    EXPECT_GT(error_400 / error_1600, 6.0) << c.bx << " " << c.by;
+    EXPECT_LT(error_400 / error_1600, 10.0) << c.bx << " " << c.by;
+    // At n = 20000 the n^{-3/2} error is below 1e-6 (measured ≤ 3.8e-7).
+    EXPECT_NEAR(pc_alfano_strips(e, 20000) / exact, 1.0, 1e-6) << c.bx << " " << c.by;
+  }
+  // HBR ≫ σ_minor: the minor-axis probability is a near step along the chord, the √ edge falls
+  // where it is ~0 and the error is tiny and of either sign (2.9e-6 at n = 100, −4.8e-9 at 400).
+  const Encounter2D step = make(5.0, 5.0, 1.0, 1e4, 0.0, 20.0);
+  EXPECT_NEAR(pc_alfano_strips(step, 100) / pc_foster(step), 1.0, 1e-5);
+  EXPECT_NEAR(pc_alfano_strips(step, 20000) / pc_foster(step), 1.0, 1e-8);
+}
+
+TEST(Probability2D, AlfanoStripsIndependentOfEncounterPlaneAxes) {
+  // The probability is a property of the disk and the Gaussian, not of the axes they are written
+  // in: rotating miss vector and covariance together changes nothing. This exercises the choice
+  // of the major axis for the strips in every quadrant (to 1e-12: eigen-decomposition rounding).
+  const Encounter2D base = make(30.0, -12.0, 400.0, 8100.0, 900.0, 25.0);
+  const double reference = pc_alfano_strips(base);
+  for (double angle_deg : {17.0, 90.0, 133.0, 200.0, 301.0}) {
+    const double a = angle_deg * constants::deg;
+    Mat2d rot;
+    rot << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    Encounter2D e = base;
+    e.miss = rot * base.miss;
+    e.covariance = rot * base.covariance * rot.transpose();
+    EXPECT_NEAR(pc_alfano_strips(e) / reference, 1.0, 1e-12) << angle_deg;
+  }
+  EXPECT_THROW(pc_alfano_strips(base, 1), InputError);
+  EXPECT_THROW(pc_alfano_strips(make(NAN, 1.0, 1.0, 1.0, 0.0, 1.0)), NumericalError);
 }
 
 TEST(Probability2D, SmallDiskTendsToAlfriendApproximation) {
