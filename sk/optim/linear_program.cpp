@@ -46,9 +46,12 @@ const char* bound_problem(double lower, double upper) {
   return nullptr;
 }
 
-void check_bounds(const std::string& key, double lower, double upper) {
+// The key (a name or "row 12") is built only when there is something to report: validation runs
+// over every row and column of programs with 1e5 of them.
+template <class KeyOf>
+void check_bounds(KeyOf key_of, double lower, double upper) {
   if (const char* problem = bound_problem(lower, upper))
-    throw InputError(kProgramSource, 0, key,
+    throw InputError(kProgramSource, 0, key_of(),
                      std::string(problem) + " (lower " + number(lower) + ", upper " +
                          number(upper) + ")");
 }
@@ -56,14 +59,14 @@ void check_bounds(const std::string& key, double lower, double upper) {
 void validate(const LinearProgram& lp) {
   for (int j = 0; j < lp.variables(); ++j) {
     const auto sj = static_cast<std::size_t>(j);
-    check_bounds(variable_key(lp, j), lp.column_lower()[sj], lp.column_upper()[sj]);
+    check_bounds([&] { return variable_key(lp, j); }, lp.column_lower()[sj], lp.column_upper()[sj]);
     if (!std::isfinite(lp.costs()[sj]))
       throw InputError(kProgramSource, 0, variable_key(lp, j),
                        "cost is not finite (" + number(lp.costs()[sj]) + ")");
   }
   for (int i = 0; i < lp.rows(); ++i) {
     const auto si = static_cast<std::size_t>(i);
-    check_bounds(row_key(lp, i), lp.row_lower()[si], lp.row_upper()[si]);
+    check_bounds([&] { return row_key(lp, i); }, lp.row_lower()[si], lp.row_upper()[si]);
   }
   const auto& rows = lp.triplet_rows();
   const auto& columns = lp.triplet_columns();
