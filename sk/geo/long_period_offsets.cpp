@@ -6,45 +6,9 @@
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/geo/conventional_planner.hpp"
+#include "sk/geo/linearised_gauss.hpp"
 
 namespace sk::geo {
-
-namespace {
-
-// Rates of the synchronous elements for an RTN acceleration at the slot centre, eq. (2.11); the
-// A x term (Δn feeding ΔL) is added by the integrator.
-Vec6d gauss_rates(double alpha, const Vec3d& u) {
-  const double k = 1.0 / geostationary_speed();
-  const double n = constants::earth_sidereal_rate;
-  const double c = std::cos(alpha), s = std::sin(alpha);
-  Vec6d x;
-  x << k * (-3.0 * n * u.y()), k * (s * u.x() + 2.0 * c * u.y()), k * (-c * u.x() + 2.0 * s * u.y()),
-      k * c * u.z(), k * s * u.z(), k * (-2.0 * u.x());
-  return x;
-}
-
-// Least-squares polynomial fit (degree `degree`, time scaled to [−1, 1]) of one series.
-Eigen::VectorXd polynomial_residual(const Eigen::VectorXd& y, int degree) {
-  const Eigen::Index n = y.size();
-  Eigen::MatrixXd v(n, degree + 1);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const double tau = n > 1 ? -1.0 + 2.0 * static_cast<double>(k) / static_cast<double>(n - 1) : 0.0;
-    // Legendre basis keeps the normal matrix well conditioned at degree 8.
-    double p_prev = 1.0, p = tau;
-    v(k, 0) = 1.0;
-    if (degree >= 1) v(k, 1) = tau;
-    for (int d = 2; d <= degree; ++d) {
-      const double p_next = ((2.0 * d - 1.0) * tau * p - (d - 1.0) * p_prev) / d;
-      p_prev = p;
-      p = p_next;
-      v(k, d) = p;
-    }
-  }
-  const Eigen::VectorXd coefficients = v.colPivHouseholderQr().solve(y);
-  return y - v * coefficients;
-}
-
-}  // namespace
 
 LongPeriodOffsets::LongPeriodOffsets(
     const std::function<Vec3d(const Epoch&)>& perturbing_acceleration_rtn,
@@ -61,11 +25,13 @@ LongPeriodOffsets::LongPeriodOffsets(
   // Trapezoidal integration of ẋ = A x + B(α) u (A only couples Δn into ΔL).
   std::vector<Vec6d> x(static_cast<std::size_t>(samples));
   Vec6d state = Vec6d::Zero();
-  Vec6d rate_prev = gauss_rates(slot_right_ascension(begin), perturbing_acceleration_rtn(begin));
+  Vec6d rate_prev =
+      slot_centre_gauss_rates(slot_right_ascension(begin), perturbing_acceleration_rtn(begin));
   x[0] = state;
   for (Eigen::Index k = 1; k < samples; ++k) {
     const Epoch t = begin + static_cast<double>(k) * step_;
-    const Vec6d rate = gauss_rates(slot_right_ascension(t), perturbing_acceleration_rtn(t));
+    const Vec6d rate =
+        slot_centre_gauss_rates(slot_right_ascension(t), perturbing_acceleration_rtn(t));
     const double dn_prev = state(0);
     state += 0.5 * step_ * (rate_prev + rate);
     state(5) += 0.5 * step_ * (dn_prev + state(0));

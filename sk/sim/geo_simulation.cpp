@@ -18,6 +18,7 @@
 #include "sk/geo/mean_elements.hpp"
 #include "sk/orbit/synchronous.hpp"
 #include "sk/propagate/propagator.hpp"
+#include "sk/sim/slot_centre_forces.hpp"
 #include "sk/sim/slot_frame.hpp"
 
 namespace sk::sim {
@@ -205,20 +206,8 @@ SimulationResults run_simulation(const GeoScenario& scenario, const RunOptions& 
   // AT1 of seed-002 Table 4.1: the luni-solar offsets at the slot centre, once per run.
   geo::LongPeriodOffsets offsets;
   if (scenario.mean_elements == MeanElementModel::luni_solar_filtered) {
-    const double a_geo = geo::geostationary_radius();
-    auto luni_solar_rtn = [&](const Epoch& t) {
-      const double alpha = frame.slot_right_ascension(t);
-      const Mat3d q = frame.gcrf_to_cirs(t);
-      const Vec3d r_cirs(a_geo * std::cos(alpha), a_geo * std::sin(alpha), 0.0);
-      const Vec3d r = q.transpose() * r_cirs;
-      Vec3d a = Vec3d::Zero();
-      if (dynamics.sun_gravity) a += third_body_acceleration(r, dynamics.ephemeris->sun(t), dynamics.gm_sun);
-      if (dynamics.moon_gravity) a += third_body_acceleration(r, dynamics.ephemeris->moon(t), dynamics.gm_moon);
-      const Vec3d u = q * a;
-      return Vec3d(std::cos(alpha) * u.x() + std::sin(alpha) * u.y(),
-                   -std::sin(alpha) * u.x() + std::cos(alpha) * u.y(), u.z());
-    };
-    offsets = geo::LongPeriodOffsets(luni_solar_rtn, geometry.slot_right_ascension,
+    const geo::SlotCentreForces slot_forces = slot_centre_forces(dynamics, frame);
+    offsets = geo::LongPeriodOffsets(slot_forces.third_body_rtn, geometry.slot_right_ascension,
                                      scenario.epoch - day, out.end + look_ahead - day);
   }
 

@@ -1,0 +1,86 @@
+#include "sk/sim/slot_centre_forces.hpp"
+
+#include <cmath>
+
+#include "sk/core/constants.hpp"
+#include "sk/env/ephemeris.hpp"
+#include "sk/geo/conventional_planner.hpp"
+
+namespace sk::sim {
+
+namespace {
+
+// Where the virtual satellite is and how GCRF vectors map to its RTN axes at one instant.
+struct SlotCentreGeometry {
+  Vec3d r_gcrf;
+  Mat3d gcrf_to_rtn;
+};
+
+SlotCentreGeometry slot_centre_geometry(const SlotFrame& frame, const Epoch& t) {
+  const double alpha = frame.slot_right_ascension(t);
+  const double c = std::cos(alpha), s = std::sin(alpha);
+  Mat3d cirs_to_rtn;
+  cirs_to_rtn << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0;
+  const Mat3d q = frame.gcrf_to_cirs(t);
+  const double a_geo = geo::geostationary_radius();
+  return {q.transpose() * Vec3d(a_geo * c, a_geo * s, 0.0), cirs_to_rtn * q};
+}
+
+}  // namespace
+
+Vec3d slot_centre_position_gcrf(const SlotFrame& frame, const Epoch& t) {
+  return slot_centre_geometry(frame, t).r_gcrf;
+}
+
+geo::SlotCentreForces slot_centre_forces(const Dynamics& dynamics, const SlotFrame& frame) {
+  validate(dynamics);
+  geo::SlotCentreForces f;
+  f.slot_right_ascension = [frame](const Epoch& t) { return frame.slot_right_ascension(t); };
+
+  f.geopotential_rtn = [dynamics, frame](const Epoch& t) {
+    const SlotCentreGeometry g = slot_centre_geometry(frame, t);
+    const Vec3d kepler = central_gravity_acceleration(g.r_gcrf, constants::gm_earth);
+    Vec3d a;
+    if (dynamics.gravity_field) {
+      const Mat3d r =
+          dynamics.earth_rotation->gcrf_to_itrf(t - dynamics.earth_rotation->reference());
+      // The non-central part directly (no cancellation against the 0.22 m/s² central term), plus
+      // the central term's difference should the field's GM differ from the one of a_geo.
+      a = r.transpose() * dynamics.gravity_field->perturbation_acceleration(Vec3d(r * g.r_gcrf));
+      if (dynamics.gravity_field->gm() != constants::gm_earth)
+        a += central_gravity_acceleration(g.r_gcrf, dynamics.gravity_field->gm()) - kepler;
+    } else {
+      a = central_gravity_acceleration(g.r_gcrf, dynamics.central_gm) - kepler;
+    }
+    return Vec3d(g.gcrf_to_rtn * a);
+  };
+
+  f.third_body_rtn = [dynamics, frame](const Epoch& t) {
+    const SlotCentreGeometry g = slot_centre_geometry(frame, t);
+    Vec3d a = Vec3d::Zero();
+    if (dynamics.sun_gravity)
+      a += third_body_acceleration(g.r_gcrf, dynamics.ephemeris->sun(t), dynamics.gm_sun);
+    if (dynamics.moon_gravity)
+      a += third_body_acceleration(g.r_gcrf, dynamics.ephemeris->moon(t), dynamics.gm_moon);
+    return Vec3d(g.gcrf_to_rtn * a);
+  };
+
+  f.srp_unshadowed_rtn = [dynamics, frame](const Epoch& t) {
+    if (!dynamics.solar_radiation_pressure) return Vec3d(Vec3d::Zero());
+    const SlotCentreGeometry g = slot_centre_geometry(frame, t);
+    // C_r A/m with the spacecraft's (initial) mass, as the truth model does for a constant mass.
+    const double cram =
+        dynamics.spacecraft.cr * dynamics.spacecraft.srp_area / dynamics.spacecraft.mass;
+    return Vec3d(g.gcrf_to_rtn * solar_radiation_pressure_acceleration(
+                                     g.r_gcrf, dynamics.ephemeris->sun(t), cram, 1.0));
+  };
+
+  f.illumination = [dynamics, frame](const Epoch& t) {
+    if (!dynamics.ephemeris || dynamics.shadow == ShadowModel::None) return 1.0;
+    return illumination(dynamics, slot_centre_geometry(frame, t).r_gcrf,
+                        dynamics.ephemeris->sun(t));
+  };
+  return f;
+}
+
+}  // namespace sk::sim

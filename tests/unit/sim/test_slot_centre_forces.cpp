@@ -1,0 +1,176 @@
+// slot_centre_forces: the four callbacks must split the truth force model exactly (their sum, back
+// in GCRF, plus the Kepler term equals sk::acceleration of the simulator's Dynamics at the virtual
+// satellite), the virtual satellite must sit over the slot longitude on the equator, the J2 radial
+// term must have its analytic size; and the slot-centre tables built from them must reproduce the
+// callbacks (smooth parts < 1e-12 m/s², ν inside penumbra) with eclipse contacts that agree with
+// the roots of the smooth angular switching functions (a second method).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "sk/core/constants.hpp"
+#include "sk/dynamics/dynamics.hpp"
+#include "sk/env/ephemeris.hpp"
+#include "sk/env/gravity.hpp"
+#include "sk/env/shadow.hpp"
+#include "sk/geo/conventional_planner.hpp"
+#include "sk/geo/slot_centre_tables.hpp"
+#include "sk/sim/slot_centre_forces.hpp"
+
+namespace sk::sim {
+namespace {
+
+constexpr double day = 86400.0;
+
+struct SlotCentreSetup {
+  // 1 March 2010 lies in the spring eclipse season at GEO (shadow near 22:45 UTC at 19.2°E).
+  Epoch begin = Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0);
+  std::shared_ptr<const EarthRotation> rotation = std::make_shared<const EarthRotation>(
+      begin - day, begin + 12.0 * day, EarthOrientationSource{});
+  SlotFrame frame{rotation, 19.2 * constants::deg};
+  Dynamics dynamics;
+  SlotCentreSetup() {
+    dynamics.reference_epoch = rotation->reference();
+    dynamics.earth_rotation = rotation;
+    dynamics.gravity_field =
+        std::make_shared<SphericalHarmonicGravity>(default_gravity_model(), 10, 10);
+    dynamics.central_gm = dynamics.gravity_field->gm();
+    dynamics.ephemeris = make_low_precision_ephemeris();
+    dynamics.sun_gravity = dynamics.moon_gravity = dynamics.solar_radiation_pressure = true;
+    dynamics.shadow = ShadowModel::Conical;
+    dynamics.spacecraft.mass = 3000.0;
+    dynamics.spacecraft.srp_area = 120.0;
+    dynamics.spacecraft.cr = 1.2;
+  }
+};
+
+Mat3d gcrf_to_rtn(const SlotFrame& frame, const Epoch& t) {
+  const double a = frame.slot_right_ascension(t);
+  Mat3d m;
+  m << std::cos(a), std::sin(a), 0.0, -std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
+  return m * frame.gcrf_to_cirs(t);
+}
+
+TEST(SlotCentreForces, SplitTheTruthForceModelAtTheSlotCentre) {
+  const SlotCentreSetup s;
+  const geo::SlotCentreForces f = slot_centre_forces(s.dynamics, s.frame);
+  int shadowed = 0;
+  // every 7 min over a day, plus the eclipse hour every 20 s
+  std::vector<double> offsets;
+  for (double dt = 0.0; dt < day; dt += 420.0) offsets.push_back(dt);
+  for (double dt = 12.2 * 3600.0; dt < 13.2 * 3600.0; dt += 20.0) offsets.push_back(dt);
+  for (double dt : offsets) {
+    const Epoch t = s.begin + dt;
+    const Vec3d r = slot_centre_position_gcrf(s.frame, t);
+    const DynamicsEnvironment env = environment_at(s.dynamics, t - s.dynamics.reference_epoch);
+    const Vec3d truth = acceleration(s.dynamics, env, r, Vec3d(Vec3d::Zero()), 3000.0) -
+                        central_gravity_acceleration(r, constants::gm_earth);
+    const double nu = f.illumination(t);
+    if (nu < 1.0) ++shadowed;
+    const Vec3d split_rtn =
+        f.geopotential_rtn(t) + f.third_body_rtn(t) + nu * f.srp_unshadowed_rtn(t);
+    const Vec3d split = gcrf_to_rtn(s.frame, t).transpose() * split_rtn;
+    // 1e-15 m/s²: both sides subtract the same 0.22 m/s² Kepler term; what is left is rounding
+    // of the field evaluation and the rotations (~1e-17 relative to 0.22 m/s² per operation).
+    EXPECT_LT((split - truth).norm(), 1e-15) << dt;
+
+    // Over the slot longitude, on the equator, at a_geo.
+    const auto ll = s.frame.longitude_latitude(t, r);
+    EXPECT_NEAR(ll.longitude_offset, 0.0, 1e-12);
+    EXPECT_NEAR(ll.latitude, 0.0, 1e-12);
+    EXPECT_NEAR(r.norm(), geo::geostationary_radius(), 1e-6);
+  }
+  EXPECT_GT(shadowed, 10);  // the eclipse of 1 March 2010 was sampled
+
+  // J2's radial term −(3/2) J2 μ R²/a⁴ = −8.3e-6 m/s² with J2 = 1.0826e-3; 2 % covers the J22,
+  // J4 … radial terms at 19.2°E (J22 alone ≈ 1 %).
+  const double a = geo::geostationary_radius(), re = 6378136.3;
+  const double j2_radial = -1.5 * 1.0826e-3 * constants::gm_earth * re * re / std::pow(a, 4);
+  EXPECT_NEAR(f.geopotential_rtn(s.begin).x(), j2_radial, 0.02 * std::abs(j2_radial));
+  // the slot-centre RTN frame of a geostationary point barely sees the field move
+  EXPECT_LT((f.geopotential_rtn(s.begin + 5.0 * day) - f.geopotential_rtn(s.begin)).norm(), 1e-12);
+
+  // Switched-off pieces are zero.
+  Dynamics bare = s.dynamics;
+  bare.sun_gravity = bare.moon_gravity = bare.solar_radiation_pressure = false;
+  bare.shadow = ShadowModel::None;
+  const geo::SlotCentreForces g = slot_centre_forces(bare, s.frame);
+  EXPECT_EQ(g.third_body_rtn(s.begin).norm(), 0.0);
+  EXPECT_EQ(g.srp_unshadowed_rtn(s.begin).norm(), 0.0);
+  EXPECT_EQ(g.illumination(s.begin + 12.75 * 3600.0), 1.0);
+}
+
+TEST(SlotCentreForces, TablesReproduceTheCallbacksAndTheEclipseContacts) {
+  const SlotCentreSetup s;
+  const geo::SlotCentreForces f = slot_centre_forces(s.dynamics, s.frame);
+  const double span = 10.0 * day;
+  const geo::SlotCentreTables tables(f, s.begin, s.begin + span);
+
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> when(0.0, span);
+  double worst_gravity = 0.0, worst_srp = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const Epoch t = s.begin + when(rng);
+    worst_gravity = std::max(
+        worst_gravity, (tables.geopotential_acceleration_rtn(t) - f.geopotential_rtn(t)).norm());
+    worst_gravity = std::max(worst_gravity,
+                             (tables.third_body_acceleration_rtn(t) - f.third_body_rtn(t)).norm());
+    worst_srp = std::max(
+        worst_srp,
+        (tables.srp_acceleration_rtn(t) - f.illumination(t) * f.srp_unshadowed_rtn(t)).norm());
+  }
+  // Issue #5 target for the smooth parts: < 1e-12 m/s² (measured 1.5e-13: the Moon's tide
+  // truncates at ~1e-17 with degree 12 over 6 h; what remains is the kink of the Earth rotation's
+  // cubic interpolation of Q(t) at its 6-h nodes, which the pieces do not straddle-align with).
+  EXPECT_LT(worst_gravity, 1e-12);
+  EXPECT_LT(worst_srp, 1e-12);
+
+  const std::vector<geo::ShadowPhase> phases = tables.shadow_phases();
+  auto contact = [&](const Epoch& guess, bool umbra) {
+    auto g = [&](double dt) {
+      const Epoch t = guess + dt;
+      const EclipseSwitching w = eclipse_switching_functions(slot_centre_position_gcrf(s.frame, t),
+                                                             s.dynamics.ephemeris->sun(t));
+      return umbra ? w.umbra : w.penumbra;
+    };
+    double a = -5.0, b = 5.0, fa = g(a), fb = g(b);
+    for (int i = 0; i < 60 && std::abs(b - a) > 1e-9; ++i) {
+      const double c = b - fb * (b - a) / (fb - fa);
+      a = b;
+      fa = fb;
+      b = c;
+      fb = g(b);
+    }
+    return b;  // seconds from guess
+  };
+  int umbrae = 0;
+  double worst_nu = 0.0;
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    // A boundary next to an umbra phase is an umbra contact, else a penumbra contact.
+    const bool umbra_before =
+        phases[i].umbra || (i > 0 && phases[i - 1].umbra && phases[i - 1].end == phases[i].begin);
+    const bool umbra_after = phases[i].umbra || (i + 1 < phases.size() && phases[i + 1].umbra &&
+                                                 phases[i + 1].begin == phases[i].end);
+    // Issue #5: contacts exact to < 1 s. Tolerance 1e-3 s: bisection to 1 µs; the angular and
+    // area formulations of the contact differ by rounding near the limb.
+    EXPECT_NEAR(contact(phases[i].begin, umbra_before), 0.0, 1e-3);
+    EXPECT_NEAR(contact(phases[i].end, umbra_after), 0.0, 1e-3);
+    if (phases[i].umbra) {
+      ++umbrae;
+      continue;
+    }
+    for (double dt = 0.0; dt <= phases[i].end - phases[i].begin; dt += 0.25) {
+      const Epoch t = phases[i].begin + dt;
+      worst_nu = std::max(worst_nu, std::abs(tables.illumination(t) - f.illumination(t)));
+    }
+  }
+  EXPECT_EQ(umbrae, 10);  // one umbra a day in this part of the eclipse season
+  // ν in the penumbra: the sin-mapped degree-16 series (measured 6e-10); 1e-7 of ν is 2e-14 m/s²
+  // of SRP.
+  EXPECT_LT(worst_nu, 1e-7);
+}
+
+}  // namespace
+}  // namespace sk::sim

@@ -1,0 +1,99 @@
+// Reproduction of seed-002 Table 2.2, "Maximum mean to osculation variations of the synchronous
+// orbital elements over one year for a satellite at 19.2°, over the period 1 March 2010 to
+// 1 March 2011": the yearly maxima of |x^o2m| per element from SlotCentreTables, built with the
+// simulator's truth force model at the slot centre (embedded 10×10 field, analytic Sun and Moon,
+// cannonball SRP with the conical shadow; 3,000 kg, 120 m², C_R = 1.2, seed-002 §4).
+//
+// The thesis evaluates Kamel's analytic theory; here the same Table 2.1 term selection is applied
+// to the numerically integrated linearised Gauss equations (see docs/notes/geo.md for what agrees,
+// what does not and why).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "sk/core/constants.hpp"
+#include "sk/dynamics/dynamics.hpp"
+#include "sk/env/ephemeris.hpp"
+#include "sk/env/gravity.hpp"
+#include "sk/geo/slot_centre_tables.hpp"
+#include "sk/sim/slot_centre_forces.hpp"
+#include "sk/sim/slot_frame.hpp"
+
+namespace sk {
+namespace {
+
+constexpr double day = 86400.0;
+
+struct YearSetup {
+  Epoch begin = Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0);
+  Epoch end = begin + 365.0 * day;
+  std::shared_ptr<const EarthRotation> rotation =
+      std::make_shared<const EarthRotation>(begin - day, end + day, EarthOrientationSource{});
+  sim::SlotFrame frame{rotation, 19.2 * constants::deg};
+
+  // As sk/sim/geo_simulation.cpp make_dynamics builds the truth for the seed-002 scenario.
+  Dynamics dynamics(bool sun, bool moon) const {
+    Dynamics d;
+    d.reference_epoch = rotation->reference();
+    d.earth_rotation = rotation;
+    d.gravity_field = std::make_shared<SphericalHarmonicGravity>(default_gravity_model(), 10, 10);
+    d.central_gm = d.gravity_field->gm();
+    d.ephemeris = make_low_precision_ephemeris();
+    d.sun_gravity = sun;
+    d.moon_gravity = moon;
+    d.solar_radiation_pressure = true;
+    d.shadow = ShadowModel::Conical;
+    d.spacecraft.mass = 3000.0;
+    d.spacecraft.srp_area = 120.0;
+    d.spacecraft.cr = 1.2;
+    return d;
+  }
+};
+
+void print(const char* label, const Vec6d& m) {
+  std::printf("%-22s %8.3f nrad/s %8.4f e-3 %8.4f e-3 %8.4f mrad %8.4f mrad %8.4f mrad\n", label,
+              m(0) * 1e9, m(1) * 1e3, m(2) * 1e3, m(3) * 1e3, m(4) * 1e3, m(5) * 1e3);
+}
+
+// Largest |x| per element over the year of one part of the map, on an hourly grid.
+template <class Part>
+Vec6d max_abs(const geo::SlotCentreTables& tables, Part part) {
+  Vec6d m = Vec6d::Zero();
+  for (double s = 0.0; s <= 365.0 * day; s += 3600.0)
+    m = m.cwiseMax((tables.*part)(tables.begin() + s).cwiseAbs());
+  return m;
+}
+
+TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
+  const YearSetup year;
+  const geo::SlotCentreTables tables(sim::slot_centre_forces(year.dynamics(true, true), year.frame),
+                                     year.begin, year.end);
+  const Vec6d max = tables.max_abs_osculating_to_mean();
+
+  // Table 2.2 of seed-002 (Δn in rad/s, e dimensionless, i and ΔL in rad).
+  Vec6d table;
+  table << 4.8e-9, 0.12e-3, 0.12e-3, 0.53e-3, 0.49e-3, 0.23e-3;
+
+  print("Table 2.2", table);
+  print("this map", max);
+  print("  geopotential (T)",
+        max_abs(tables, &geo::SlotCentreTables::osculating_to_mean_geopotential));
+  print("  Sun + Moon", max_abs(tables, &geo::SlotCentreTables::osculating_to_mean_third_body));
+  for (const bool sun : {true, false}) {
+    const geo::SlotCentreTables one(sim::slot_centre_forces(year.dynamics(sun, !sun), year.frame),
+                                    year.begin, year.end);
+    print(sun ? "  Sun only" : "  Moon only",
+          max_abs(one, &geo::SlotCentreTables::osculating_to_mean_third_body));
+  }
+
+  // Tolerance 20 % per element, set by issue #5: the thesis's Kamel theory (geopotential 3×3,
+  // luni-solar series) and our integrated Gauss equations with the analytic ephemerides should
+  // agree to the size of the truncated Kamel terms, not to the digit.
+  const char* names[6] = {"dn", "ex", "ey", "ix", "iy", "dL"};
+  for (int e = 0; e < 6; ++e) EXPECT_NEAR(max(e), table(e), 0.2 * table(e)) << names[e];
+}
+
+}  // namespace
+}  // namespace sk
