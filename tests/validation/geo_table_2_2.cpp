@@ -57,13 +57,42 @@ void print(const char* label, const Vec6d& m) {
               m(0) * 1e9, m(1) * 1e3, m(2) * 1e3, m(3) * 1e3, m(4) * 1e3, m(5) * 1e3);
 }
 
-// Largest |x| per element over the year of one part of the map, on an hourly grid.
+// Largest |x| per element over the year of one part of the map, on a 10-minute grid; `when`
+// receives the day of the maximum.
 template <class Part>
-Vec6d max_abs(const geo::SlotCentreTables& tables, Part part) {
-  Vec6d m = Vec6d::Zero();
-  for (double s = 0.0; s <= 365.0 * day; s += 3600.0)
-    m = m.cwiseMax((tables.*part)(tables.begin() + s).cwiseAbs());
+Vec6d max_abs(const geo::SlotCentreTables& tables, Part part, Vec6d* when = nullptr) {
+  Vec6d m = Vec6d::Zero(), at = Vec6d::Zero();
+  for (double s = 0.0; s <= 365.0 * day; s += 600.0) {
+    const Vec6d x = (tables.*part)(tables.begin() + s).cwiseAbs();
+    for (int e = 0; e < 6; ++e)
+      if (x(e) > m(e)) m(e) = x(e), at(e) = s / day;
+  }
+  if (when) *when = at;
   return m;
+}
+
+// Diagnostic: the Sun and Moon tidal acceleration truncated at the quadrupole (the P2 term of the
+// third-body disturbing function, GM/d³ [3 (ŝ·r) ŝ − r]), which is where first-order analytic
+// theories such as Kamel's stop; the difference to the full point-mass acceleration is the
+// octupole and higher (a/d = 0.11 for the Moon).
+geo::SlotCentreForces with_quadrupole_third_body(geo::SlotCentreForces f, const YearSetup& year,
+                                                 std::shared_ptr<const SunMoonEphemeris> eph) {
+  const sim::SlotFrame frame = year.frame;
+  f.third_body_rtn = [frame, eph](const Epoch& t) {
+    const Vec3d r = sim::slot_centre_position_gcrf(frame, t);
+    Vec3d a = Vec3d::Zero();
+    for (const auto& [body, gm] :
+         {std::pair{eph->sun(t), constants::gm_sun}, std::pair{eph->moon(t), constants::gm_moon}}) {
+      const double d = body.norm();
+      const Vec3d s = body / d;
+      a += gm / (d * d * d) * (3.0 * s.dot(r) * s - r);
+    }
+    const double alpha = frame.slot_right_ascension(t);
+    const Vec3d u = frame.gcrf_to_cirs(t) * a;
+    return Vec3d(std::cos(alpha) * u.x() + std::sin(alpha) * u.y(),
+                 -std::sin(alpha) * u.x() + std::cos(alpha) * u.y(), u.z());
+  };
+  return f;
 }
 
 TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
@@ -80,12 +109,38 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
   print("this map", max);
   print("  geopotential (T)",
         max_abs(tables, &geo::SlotCentreTables::osculating_to_mean_geopotential));
-  print("  Sun + Moon", max_abs(tables, &geo::SlotCentreTables::osculating_to_mean_third_body));
+  Vec6d when;
+  print("  Sun + Moon",
+        max_abs(tables, &geo::SlotCentreTables::osculating_to_mean_third_body, &when));
+  std::printf("  (day of each maximum: %.2f %.2f %.2f %.2f %.2f %.2f)\n", when(0), when(1), when(2),
+              when(3), when(4), when(5));
   for (const bool sun : {true, false}) {
     const geo::SlotCentreTables one(sim::slot_centre_forces(year.dynamics(sun, !sun), year.frame),
                                     year.begin, year.end);
     print(sun ? "  Sun only" : "  Moon only",
           max_abs(one, &geo::SlotCentreTables::osculating_to_mean_third_body));
+  }
+  {
+    const geo::SlotCentreTables quadrupole(
+        with_quadrupole_third_body(sim::slot_centre_forces(year.dynamics(true, true), year.frame),
+                                   year, make_low_precision_ephemeris()),
+        year.begin, year.end);
+    print("  Sun + Moon, P2 only",
+          max_abs(quadrupole, &geo::SlotCentreTables::osculating_to_mean_third_body));
+    print("  this map with P2 only", quadrupole.max_abs_osculating_to_mean());
+  }
+  // Diagnostic: ΔL̇ = Δn − 2 u_r/(n a) (eq. 2.11); which of the two feeds the ΔL maximum.
+  for (const int keep : {0, 1}) {
+    geo::SlotCentreForces f = sim::slot_centre_forces(year.dynamics(true, true), year.frame);
+    const auto full = f.third_body_rtn;
+    f.third_body_rtn = [full, keep](const Epoch& t) {
+      Vec3d u = full(t);
+      u(keep == 0 ? 1 : 0) = 0.0;  // keep u_r only (direct ΔL term) or u_t only (via Δn)
+      return u;
+    };
+    const geo::SlotCentreTables part(f, year.begin, year.end);
+    print(keep == 0 ? "  Sun + Moon, u_r only" : "  Sun + Moon, u_t only",
+          max_abs(part, &geo::SlotCentreTables::osculating_to_mean_third_body));
   }
 
   // Tolerance 20 % per element, set by issue #5: the thesis's Kamel theory (geopotential 3×3,
