@@ -81,7 +81,7 @@ class Formulation {
       throw InputError("convex planner: the LTV model does not cover the problem's horizon");
     if (!(p_.mass > 0.0)) throw InputError("convex planner: the mass must be positive");
     if (p_.thrusters.thrusters.empty()) throw InputError("convex planner: no thrusters");
-    if (p_.mean_elements && !p_.osculating_to_mean)
+    if ((p_.mean_elements || (p_.periodic && p_.periodic_in_mean_elements)) && !p_.osculating_to_mean)
       throw InputError("convex planner: mean-element windows need the osculating-to-mean map");
     if (p_.polygon_sides < 8) throw InputError("convex planner: the polygon needs at least 8 sides");
     check_finite_all(p_.initial_elements, "initial elements");
@@ -93,8 +93,8 @@ class Formulation {
   bool state_is_variable(int b) const { return b > 0 || p_.free_initial_state; }
   int boundary_node(int b) const { return b * p_.constraint_enforcement_ratio; }
 
-  Vec6d o2m(int node) const {
-    if (!p_.mean_elements) return Vec6d::Zero();
+  Vec6d o2m(int node, bool mean) const {
+    if (!mean) return Vec6d::Zero();
     const Vec6d v = p_.osculating_to_mean(model_.node_epoch(node));
     check_finite_all(v, "osculating-to-mean offset");
     return v;
@@ -181,7 +181,7 @@ class Formulation {
     if (!(w.upper > w.lower)) throw InputError("convex planner: " + label + " window needs lower < upper");
     const int node = boundary_node(b);
     const double mid = 0.5 * (w.upper + w.lower), half = 0.5 * (w.upper - w.lower);
-    const double shift = (o2m(node)(e) + mid) / half;
+    const double shift = (o2m(node, p_.mean_elements)(e) + mid) / half;
     const int row = lp_.add_row(-1.0 + shift, 1.0 + shift);
     lp_.add_coefficient(row, state_column(b, e), element_scale[static_cast<std::size_t>(e)] / half);
     lp_.add_coefficient(row, add_slack(p_.window_weight, label + " upper", node), -1.0);
@@ -194,7 +194,7 @@ class Formulation {
     const int node = boundary_node(b);
     const Epoch t = model_.node_epoch(node);
     const Eigen::Vector2d centre =
-        (w.centre ? w.centre(t) : Eigen::Vector2d::Zero()) + o2m(node).segment<2>(e);
+        (w.centre ? w.centre(t) : Eigen::Vector2d::Zero()) + o2m(node, p_.mean_elements).segment<2>(e);
     const optim::PolygonWindow polygon = optim::inscribed_polygon(p_.polygon_sides);
     const int slack = add_slack(p_.window_weight, label, node);
     const double s = element_scale[static_cast<std::size_t>(e)];
@@ -218,7 +218,7 @@ class Formulation {
   void add_target(int e, double target, const std::string& label) {
     const int b = segments_, node = boundary_node(b);
     const double s = element_scale[static_cast<std::size_t>(e)];
-    const double rhs = (o2m(node)(e) + target) / s;
+    const double rhs = (o2m(node, p_.mean_elements)(e) + target) / s;
     const int row = lp_.add_row(rhs, rhs);
     lp_.add_coefficient(row, state_column(b, e), 1.0);
     lp_.add_coefficient(row, add_slack(p_.target_weight, label, node), 1.0);
@@ -245,7 +245,8 @@ class Formulation {
   // Mean x_N = mean x_0 (Problem 4.7's repeatable strategy), ℓ1-slacked.
   void add_periodicity() {
     const int b = segments_;
-    const Vec6d jump = o2m(boundary_node(b)) - o2m(0);
+    const bool mean = p_.periodic_in_mean_elements;
+    const Vec6d jump = o2m(boundary_node(b), mean) - o2m(0, mean);
     for (int e = 0; e < 6; ++e) {
       const double s = element_scale[static_cast<std::size_t>(e)];
       double rhs = jump(e) / s;
@@ -270,7 +271,7 @@ class Formulation {
 
 }  // namespace
 
-ConvexPlanner::ConvexPlanner(optim::LpSolverOptions options) : solver_(options) {}
+ConvexPlanner::ConvexPlanner(optim::LpSolverOptions options) : options_(options), solver_(options) {}
 
 ConvexSolution ConvexPlanner::solve(const ConvexProblem& problem, const SlotCentreEnvironment& environment) {
   const DiscreteLtvModel model(environment, problem.start, problem.step, problem.steps);
@@ -280,7 +281,16 @@ ConvexSolution ConvexPlanner::solve(const ConvexProblem& problem, const SlotCent
 ConvexSolution ConvexPlanner::solve(const ConvexProblem& problem, const DiscreteLtvModel& model) {
   const Formulation f(problem, model);
   const optim::LpSolution s = solver_.solve(f.program());
-  return f.extract(s);
+  if (s.status == optim::LpStatus::optimal || options_.method == optim::LpSolverOptions::Method::barrier)
+    return f.extract(s);
+  optim::LpSolverOptions barrier = options_;
+  barrier.method = optim::LpSolverOptions::Method::barrier;
+  barrier.warm_start = false;
+  optim::LpSolver fallback(barrier);
+  ConvexSolution out = f.extract(fallback.solve(f.program()));
+  out.barrier_fallback = true;
+  out.lp_iterations += s.iterations;
+  return out;
 }
 
 }  // namespace sk::geo

@@ -59,7 +59,10 @@ struct ConvexProblem {
 
   Vec6d initial_elements = Vec6d::Zero();  // osculating (Δn, e_x, e_y, i_x, i_y, ΔL) at start
   bool free_initial_state = false;         // the initial state is a decision variable (Problem 4.7)
-  bool periodic = false;                   // final mean state = initial mean state (all six)
+  bool periodic = false;                   // final state = initial state (all six elements)
+  // The periodicity holds for the mean elements x − x^o2m (seed-002 §4.4.2), also when the windows
+  // are osculating; needs osculating_to_mean. Otherwise for the osculating elements.
+  bool periodic_in_mean_elements = true;
 
   maneuver::ThrusterLayout thrusters;
   double mass = 0.0;  // kg
@@ -100,10 +103,14 @@ struct ConvexSolution {
   long lp_nonzeros = 0;
   int lp_iterations = 0;
   bool warm_started = false;
+  bool barrier_fallback = false;  // the simplex failed and the barrier produced this solution
 };
 
 class ConvexPlanner {
  public:
+  // The dual simplex with warm start suits the weekly re-planning; an LP the simplex declares
+  // infeasible, unbounded or unsolved is solved again by the barrier (the formulation is feasible
+  // and bounded by construction, so such a verdict is numerical).
   explicit ConvexPlanner(optim::LpSolverOptions options = {});
 
   // Builds the discrete LTV model from the environment, formulates and solves the LP.
@@ -113,6 +120,7 @@ class ConvexPlanner {
   ConvexSolution solve(const ConvexProblem& problem, const DiscreteLtvModel& model);
 
  private:
+  optim::LpSolverOptions options_;
   optim::LpSolver solver_;
 };
 

@@ -227,6 +227,59 @@ Mat6d parse_covariance(StrictTable& t, std::string_view key) {
   return c;
 }
 
+sim::FinalConstraint parse_final(StrictTable& t, std::string_view key, sim::FinalConstraint fallback) {
+  if (!t.has(key)) return fallback;
+  const std::string v = t.string(key);
+  if (v == "free") return sim::FinalConstraint::free;
+  if (v == "fixed") return sim::FinalConstraint::fixed;
+  if (v == "window") return sim::FinalConstraint::window;
+  t.fail_key(key, "unknown final constraint '" + v + "' (free, fixed or window)");
+}
+
+// [strategy.convex]: the convex planner of seed-002 §4 (defaults: the SS cases of Table 4.9).
+sim::ConvexSettings parse_convex(StrictTable& t) {
+  sim::ConvexSettings c;
+  const std::string mode = t.string("mode", "cycle");
+  if (mode == "cycle") {
+    c.mode = sim::ConvexMode::cycle;
+  } else if (mode == "receding") {
+    c.mode = sim::ConvexMode::receding;
+  } else if (mode == "split") {
+    c.mode = sim::ConvexMode::split;
+  } else {
+    t.fail_key("mode", "unknown mode '" + mode + "' (cycle, receding or split)");
+  }
+  c.step = t.bounded("step_s", 1080.0, 0.0, 86400.0, true);
+  c.cer = static_cast<int>(t.integer("cer", 10, 1, 10000));
+  const std::string elements = t.string("elements", "mean");
+  if (elements != "mean" && elements != "osculating")
+    t.fail_key("elements", "must be \"mean\" or \"osculating\"");
+  c.mean_elements = elements == "mean";
+  c.spp = t.boolean("spp", false);
+  c.e_tolerance = t.bounded("e_tolerance", 0.0, 0.0, 0.1);
+  c.i_tolerance = t.bounded("i_tolerance_rad", 0.0, 0.0, 0.1);
+  c.dl_tolerance = t.bounded("dl_tolerance_rad", 4.0e-4, 0.0, 0.1);
+  c.final_e = parse_final(t, "final_e", sim::FinalConstraint::fixed);
+  c.final_i = parse_final(t, "final_i", sim::FinalConstraint::fixed);
+  c.final_dl = parse_final(t, "final_dl", sim::FinalConstraint::free);
+  c.final_e_tolerance = t.bounded("final_e_tolerance", 0.0, 0.0, 0.1);
+  c.final_i_tolerance = t.bounded("final_i_tolerance_rad", 0.0, 0.0, 0.1);
+  c.final_dl_tolerance = t.bounded("final_dl_tolerance_rad", 0.0, 0.0, 0.1);
+  auto need = [&](sim::FinalConstraint f, double tol, const char* key) {
+    if (f == sim::FinalConstraint::window && !(tol > 0.0))
+      t.fail_key(key, "a final window needs a positive tolerance");
+  };
+  need(c.final_e, c.final_e_tolerance, "final_e");
+  need(c.final_i, c.final_i_tolerance, "final_i");
+  need(c.final_dl, c.final_dl_tolerance, "final_dl");
+  c.avoid_eclipse_firing = t.boolean("avoid_eclipse_firing", true);
+  c.first_day_weight = t.bounded("first_day_weight", 1.0, 0.0, 1.0, true);
+  c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 8, 1024));
+  c.horizon = t.bounded("horizon_days", 1.0, 0.0, 400.0, true) * 86400.0;
+  c.replan_interval = t.bounded("replan_hours", 6.0, 0.0, 9600.0, true) * 3600.0;
+  return c;
+}
+
 }  // namespace
 
 sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& source_name) {
@@ -293,9 +346,8 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
   {
     StrictTable t = top.table("strategy");
     s.planner = t.string("planner", "conventional");
-    if (s.planner != "conventional")
-      t.fail_key("planner",
-             "unknown planner '" + s.planner + "' (this version has \"conventional\")");
+    if (s.planner != "conventional" && s.planner != "convex")
+      t.fail_key("planner", "unknown planner '" + s.planner + "' (conventional or convex)");
     s.schedule = parse_schedule(t);
     s.conventional.spp_radius = t.bounded("spp_radius", 2.0e-4, 0.0, 1e-2);
     s.conventional.ew_cycle_duration = t.bounded("ew_cycle_days", 7.0, 0.5, 60.0) * 86400.0;
@@ -310,10 +362,16 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
       t.fail_key("mean_elements", "unknown mean-element model '" + mean +
                                       "' (luni_solar_filtered or daily_average)");
     }
+    if (s.planner == "convex") {
+      StrictTable c = t.optional_table("convex");
+      s.convex = parse_convex(c);
+      c.finish();
+    }
     t.finish();
-    if (s.thrusters.name != "REF")
+    if (s.thrusters.name != "REF" && (s.planner == "conventional" || s.convex.mode == sim::ConvexMode::split))
       throw InputError(source_name, t.line("planner"), "strategy.planner",
-                       "the conventional planner needs the REF thruster layout (N, S, E, W)");
+                       "the conventional planner (and the convex planner in split mode) needs the REF "
+                       "thruster layout (N, S, E, W)");
   }
   {
     StrictTable t = top.optional_table("orbit_determination");
@@ -330,6 +388,14 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
                                                ? parse_covariance(t, "covariance_rtn")
                                                : sim::table_2_5_od_covariance();
     s.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
+    t.finish();
+  }
+  {
+    // Execution and modelling errors of seed-002 §2.8 (none by default).
+    StrictTable t = top.optional_table("errors");
+    s.errors.thrust_magnitude_sigma = t.bounded("thrust_magnitude_sigma", 0.0, 0.0, 0.5);
+    s.errors.thrust_direction_sigma = t.bounded("thrust_direction_sigma_deg", 0.0, 0.0, 10.0) * deg;
+    s.errors.srp_scale_bound = t.bounded("srp_scale_bound", 0.0, 0.0, 0.9);
     t.finish();
   }
   {

@@ -49,6 +49,39 @@ struct OrbitDeterminationSettings {
   Mat6d covariance_rtn = Mat6d::Zero();
 };
 
+// The convex planner of seed-002 §4 (sk/geo/convex_planner.hpp) and how the simulator uses it.
+enum class ConvexMode {
+  cycle,      // one plan per schedule cycle (e.g. 7 days, "6 out of 7"), executed in full (§4.4.3)
+  receding,   // horizon `horizon`, re-planned every `replan_interval`, first part executed (§4.4.4)
+  split,      // the conventional schedule with LP sub-problems per burn day (Table 4.5 "cvx", §4.4.1)
+};
+enum class FinalConstraint { free, fixed, window };
+
+struct ConvexSettings {
+  ConvexMode mode = ConvexMode::cycle;
+  double step = 1080.0;  // s, optimisation step h
+  int cer = 10;          // constraint enforcement ratio (= multiple-shooting segment)
+  bool mean_elements = true;  // windows on x − x^o2m (else osculating)
+  bool spp = false;           // centre the e-window and final e target on the SPP circle
+  // Path windows (0 = none): e radius, i radius (rad), |ΔL| half-width (rad).
+  double e_tolerance = 0.0, i_tolerance = 0.0, dl_tolerance = 4.0e-4;
+  FinalConstraint final_e = FinalConstraint::fixed, final_i = FinalConstraint::fixed,
+                  final_dl = FinalConstraint::free;
+  double final_e_tolerance = 0.0, final_i_tolerance = 0.0, final_dl_tolerance = 0.0;
+  bool avoid_eclipse_firing = true;  // seed-002 Table 4.8
+  double first_day_weight = 1.0;     // W_τ on the first burn day of a plan (< 1 prefers it)
+  int polygon_sides = 32;
+  double horizon = 86400.0;           // receding mode
+  double replan_interval = 21600.0;   // receding mode
+};
+
+// Execution and modelling errors of seed-002 §2.8 (all zero = none).
+struct ErrorSettings {
+  double thrust_magnitude_sigma = 0.0;  // 1σ relative, 0.0167 in the thesis
+  double thrust_direction_sigma = 0.0;  // rad, 0.5° in the thesis
+  double srp_scale_bound = 0.0;         // truth SRP × (1 + U(−b, b)) per run, 0.15 in the thesis
+};
+
 struct OutputSettings {
   std::string directory = "out";
   double timeline_step = 3600.0;   // s between timeline.csv rows
@@ -70,6 +103,8 @@ struct GeoScenario {
   std::string planner = "conventional";
   maneuver::OperationsSchedule schedule;
   geo::ConventionalPlannerSettings conventional;
+  ConvexSettings convex;
+  ErrorSettings errors;
   MeanElementModel mean_elements = MeanElementModel::luni_solar_filtered;
   OrbitDeterminationSettings orbit_determination;
   std::uint64_t seed = 1;

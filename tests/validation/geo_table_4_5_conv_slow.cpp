@@ -19,20 +19,15 @@
 //   thesis does not give its shadow model: tolerance 5 % (0.15 m/s).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
 
 #include "sk/core/constants.hpp"
 #include "sk/io/geo_scenario.hpp"
 #include "sk/sim/geo_simulation.hpp"
+#include "geo_table_4_5_recurring.hpp"
 
 namespace sk {
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 TEST(GeoTable45, ConventionalPlannerOneYearAt19p2East) {
   const sim::GeoScenario scenario = io::default_geo_scenario();
@@ -43,17 +38,10 @@ TEST(GeoTable45, ConventionalPlannerOneYearAt19p2East) {
   EXPECT_EQ(m.firings_ew, 104);
   EXPECT_EQ(m.firings_dropped, 0);
 
-  std::vector<double> ns, ew_pairs;
-  double first_ns = 0.0, first_ew_pair = 0.0;
-  std::vector<double> ew;
-  for (const auto& b : r.burns) (b.purpose == "NS" ? ns : ew).push_back(b.delta_v);
-  ASSERT_EQ(ns.size(), 26u);
-  ASSERT_EQ(ew.size(), 104u);
-  first_ns = ns.front();
-  first_ew_pair = ew[0] + ew[1];
-  for (std::size_t k = 2; k < ew.size(); k += 2) ew_pairs.push_back(ew[k] + ew[k + 1]);
-  const double ns_recurring = m.dv_ns - first_ns + median({ns.begin() + 1, ns.end()});
-  const double ew_recurring = m.dv_ew - first_ew_pair + median(ew_pairs);
+  const validation::RecurringCost c = validation::recurring_cost(r);
+  ASSERT_GT(c.ns, 0.0);
+  const double ns_recurring = c.ns, ew_recurring = c.ew;
+  const double first_ns = c.first_ns, first_ew_pair = c.first_ew_pair;
   std::printf("Table 4.5 conv: dV_NS %.3f m/s (recurring %.3f; thesis 47.972), dV_EW %.3f m/s "
               "(recurring %.3f; thesis 3.039), pulses %d/%d (26/104), max |lon| %.4f deg, "
               "max |lat| %.4f deg, first NS %.3f m/s, first EW pair %.3f m/s\n",
@@ -64,9 +52,9 @@ TEST(GeoTable45, ConventionalPlannerOneYearAt19p2East) {
   EXPECT_NEAR(ns_recurring, 47.972, 0.01 * 47.972);
   EXPECT_NEAR(ew_recurring, 3.039, 0.05 * 3.039);
   // The raw totals exceed the thesis by no more than the one-off corrections (+ the tolerances).
-  EXPECT_LT(m.dv_ns, 47.972 * 1.01 + (first_ns - median({ns.begin() + 1, ns.end()})));
+  EXPECT_LT(m.dv_ns, 47.972 * 1.01 + (first_ns - c.median_ns));
   EXPECT_GT(m.dv_ns, 47.972 * 0.99);
-  EXPECT_LT(m.dv_ew, 3.039 * 1.05 + (first_ew_pair - median(ew_pairs)));
+  EXPECT_LT(m.dv_ew, 3.039 * 1.05 + (first_ew_pair - c.median_ew_pair));
 
   // The satellite stays in the ±0.1° box all year (sampled every 600 s).
   EXPECT_LT(m.max_abs_longitude_offset, 0.1 * constants::deg);
