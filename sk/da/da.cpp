@@ -417,6 +417,13 @@ void add_multiple(DA& y, double s, const DA& x) {
   y.set_degree_bounds(std::min(y.min_degree(), x.min_degree()), std::max(y.max_degree(), x.max_degree()));
 }
 
+DA with_constant_part(DA a, double c) {
+  if (!a.context()) return DA(c);
+  a.mutable_coefficients()[0] = c;
+  if (c != 0.0) a.set_degree_bounds(0, a.max_degree());
+  return a;
+}
+
 DA operator+(const DA& a) { return a; }
 DA operator-(DA a) { return a *= -1.0; }
 DA operator+(DA a, const DA& b) { return a += b; }

@@ -139,6 +139,9 @@ inline bool operator>=(double a, const DA& b) { return a >= b.cons(); }
 // Runge-Kutta stage sums use it through the customisation point of sk/dynamics/scalar_value.hpp.
 void add_multiple(DA& y, double s, const DA& x);
 
+// a with its constant part replaced by c (the other coefficients unchanged).
+DA with_constant_part(DA a, double c);
+
 // Constant part; the double overloads make generic code uniform.
 inline double cons(const DA& a) { return a.cons(); }
 inline double cons(double a) { return a; }

@@ -67,6 +67,15 @@ class SphericalHarmonicGravity {
 
   template <int K, class T>
   std::array<T, K> sweep(const Table<K>& table, const Vec3<T>& r) const;
+  // s += c x; for the DA type in one pass (its add_multiple, found by argument-dependent lookup)
+  // rather than through a scaled temporary. The same roundings either way.
+  template <class T>
+  static void add_scaled(T& s, double c, const T& x) {
+    if constexpr (std::is_same_v<T, double>)
+      s += c * x;
+    else
+      add_multiple(s, c, x);
+  }
   template <class T>
   Vec3<T> sum_acceleration(const Vec3<T>& r, bool with_central) const;
 
@@ -123,8 +132,8 @@ std::array<T, K> SphericalHarmonicGravity::sweep(const Table<K>& table, const Ve
         }
       }
       for (int k = 0; k < K; ++k) {
-        sum[k] += t->c[k] * v1;
-        if (!zonal) sum[k] += t->s[k] * w1;
+        add_scaled(sum[k], t->c[k], v1);
+        if (!zonal) add_scaled(sum[k], t->s[k], w1);
       }
     }
   }

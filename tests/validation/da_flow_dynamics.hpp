@@ -54,4 +54,30 @@ Vec6<T> derivative(const Dynamics& d, double t, const Vec6<T>& y) {
   return propagate::orbit_derivative<T, 6>(d, t, y, {});
 }
 
+// [v, a] at a DA time t = t0 + δt (t0 its constant part): the environment (Earth rotation, Sun,
+// Moon) follows δt to first order: the rotation angle at its rate, s + ṡ δt (sk::acceleration_expansion).
+inline Vec6<da::DA> derivative(const Dynamics& d, const da::DA& t, const Vec6<da::DA>& y) {
+  const DynamicsEnvironment env = environment_with_rates_at(d, t.cons());
+  const da::DA dt = t - t.cons();  // constant part exactly 0
+  Vec6<da::DA> dy;
+  dy.head<3>() = y.tail<3>();
+  dy.tail<3>() = acceleration_expansion(d, env, Vec3<da::DA>(y.head<3>()), Vec3<da::DA>(y.tail<3>()),
+                                        da::DA(d.spacecraft.mass), {}, dt);
+  return dy;
+}
+
+// The same model in double at t0 + dt: the environment of t0 extrapolated to first order (what the DA
+// time expansion above represents), so that a map in a DA time can be checked against a direct
+// propagation of one and the same model.
+inline Vec6d derivative_linear_environment(const Dynamics& d, double t0, double dt, const Vec6d& y) {
+  DynamicsEnvironment env = environment_with_rates_at(d, t0);
+  env.gcrf_to_itrf = gcrf_to_itrf_along_time(env, dt);
+  env.sun += env.sun_velocity * dt;
+  env.moon += env.moon_velocity * dt;
+  Vec6d dy;
+  dy.head<3>() = y.tail<3>();
+  dy.tail<3>() = acceleration(d, env, Vec3d(y.head<3>()), Vec3d(y.tail<3>()), d.spacecraft.mass);
+  return dy;
+}
+
 }  // namespace sk::da_flow

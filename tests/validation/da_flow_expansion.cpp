@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <type_traits>
 #include <vector>
 
 #include "sk/da/map.hpp"
@@ -111,13 +112,12 @@ TEST_F(DaFlowExpansion, ArcStaysInSunlight) {
 TEST_F(DaFlowExpansion, ConstantPartEqualsDoublePropagation) {
   const sk::Vec6d reference = propagate(*dynamics_, x0_, kDay, 48, true);
   const Eigen::VectorXd c = sk::da::cons(*map_rk78_);
-  // The constant part runs the same operations as the double propagation except that a / b is
-  // a * (1 / b) in DA: one rounding per division, accumulated over 624 evaluations.
-  // 1e-6 m (and 1e-10 m/s) is ~1e2 ulps of a GEO radius.
+  // Bit for bit: the constant part of the DA acceleration is the double model at the constant part
+  // of the state (sk::acceleration_expansion), and the Runge-Kutta stage sums on constant parts are
+  // the double operations (add_multiple: y + s x with the same roundings).
   std::printf("constant part vs double: %.3e m, %.3e m/s\n", (c.head<3>() - reference.head<3>()).norm(),
               (c.tail<3>() - reference.tail<3>()).norm());
-  EXPECT_LT((c.head<3>() - reference.head<3>()).norm(), 1e-6);
-  EXPECT_LT((c.tail<3>() - reference.tail<3>()).norm(), 1e-10);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(c[i], reference[i]) << "component " << i;
 }
 
 TEST_F(DaFlowExpansion, OrderOneMapIsTheStateTransitionMatrix) {
@@ -185,19 +185,36 @@ TEST(DaFlowExpansionRk4, MapMatchesRk4PropagationAndStm) {
 }
 
 // A DA time span T = T0 + dT, dT the 7th DA variable (seed-000 eqs. 4.16-4.17: time rescaled to
-// tau in [0, 1], dz/dtau = S f(z, t(tau))). sk::Dynamics evaluates its environment (Earth rotation,
-// Sun, Moon) at a double time, so the arc is split: [0, T0] at double times with the DA state, then
-// the free segment [T0, T0 + dT] rescaled, t = T0 + tau dT, whose environment is taken at the
-// constant part of t, i.e. frozen at T0. Neglected: d(environment)/dt over the segment only; the
-// acceleration error is (da/dt) tau dT, hence a position error (da/dt) dT^3 / 6 (quantified below).
-// d x_f / d T at dT = 0 is unaffected: it needs the environment at T0 only.
+// tau in [0, 1], dz/dtau = S f(z, t(tau))). The arc is split: [0, T0] at double times with the DA
+// state, then the free segment [T0, T0 + dT] rescaled, t = T0 + tau dT. On that segment the
+// environment (Earth rotation, Sun, Moon) is either
+//  - Frozen: taken at the constant part of t, i.e. at T0 (sk::Dynamics at a double time); the
+//    acceleration error is (da/dt) tau dT, hence a position error (da/dt) dT^3 / 6;
+//  - Linear: expanded to first order in the DA time, R + Ṙ δt, s + ṡ δt (sk::acceleration_expansion
+//    with a DA time offset); what is left is the second-order change of the environment, an
+//    acceleration error (1/2) ä_env (tau dT)^2, hence a position error of order |ä_env| dT^4 / 24;
+//  - TrueTime (double only): the environment at the true times, the truth for both.
+// d x_f / d T at dT = 0 is unaffected by either: it needs the environment at T0 only.
+enum class SegmentEnvironment { Frozen, Linear, TrueTime };
+
 template <class T>
 sk::Vec6<T> propagate_free_segment(const sk::Dynamics& d, sk::Vec6<T> y, double t0, const T& span,
-                                   int steps, bool frozen_environment) {
-  using sk::scalar_value;  // the DA overload is found by argument-dependent lookup
+                                   int steps, SegmentEnvironment environment) {
   auto f = [&](double tau, const sk::Vec6<T>& x) {
-    const double t = frozen_environment ? t0 : t0 + tau * scalar_value(span);
-    return sk::Vec6<T>(span * derivative(d, t, x));
+    if constexpr (std::is_same_v<T, DA>) {
+      if (environment == SegmentEnvironment::Linear) return sk::Vec6<T>(span * derivative(d, t0 + tau * span, x));
+      return sk::Vec6<T>(span * derivative(d, t0, x));
+    } else {
+      switch (environment) {
+        case SegmentEnvironment::Frozen:
+          return sk::Vec6<T>(span * derivative(d, t0, x));
+        case SegmentEnvironment::Linear:
+          return sk::Vec6<T>(span * sk::da_flow::derivative_linear_environment(d, t0, tau * span, x));
+        case SegmentEnvironment::TrueTime:
+          break;
+      }
+      return sk::Vec6<T>(span * derivative(d, t0 + tau * span, x));
+    }
   };
   const double h = 1.0 / steps;
   for (int i = 0; i < steps; ++i) y = sk::propagate::rkf78_step(f, i * h, y, h);
@@ -210,51 +227,72 @@ TEST(DaFlowExpansionTimeSpan, MapInStateAndDurationMatchesDirectPropagation) {
   const auto ctx = sk::da::make_context(5, 7);
   const DA dT = DA::variable(ctx, 6, 0.0);
   const int steps = 48, segment_steps = 4;
-  const DAVector map = as_map(propagate_free_segment(
-      d, propagate(d, da_state(ctx, x0), kDay, steps, true), kDay, dT, segment_steps, true));
-  // d x_f / d T is the right-hand side at the end of the arc: exact for the RK step at dT = 0
-  // (sum of the weights is 1), so only rounding remains.
+  const sk::Vec6<DA> x_T0_map = propagate(d, da_state(ctx, x0), kDay, steps, true);
   const sk::Vec6d xf = propagate(d, x0, kDay, steps, true);
   const sk::Vec6d f_end = derivative(d, kDay, xf);
-  const Eigen::MatrixXd jac = sk::da::jacobian(map);
-  const double rel = (jac.col(6) - f_end).norm() / f_end.norm();
-  std::printf("dx_f/dT vs f(x_f, T): relative %.2e\n", rel);
-  EXPECT_LT(rel, 1e-12);
-  // Evaluated at (dx, dT = 20 min), against a direct propagation of the same discrete model.
   sk::Vec6d dx;
   dx << 5e3, 5e3, -1e3, 0.5, 0.2, 0.1;
   const double dt = 1200.0;
   const sk::Vec6d x_T0 = propagate(d, sk::Vec6d(x0 + dx), kDay, steps, true);
-  const sk::Vec6d direct = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, true);
   Eigen::VectorXd point(7);
   point << dx, dt;
-  double previous = 1e300;
-  for (int order = 1; order <= 5; ++order) {
-    const double e =
-        (sk::da::evaluate(sk::da::truncate(map, order), point).head<3>() - direct.head<3>()).norm();
-    std::printf("time-span map order %d: position error %.3e m\n", order, e);
-    if (previous < 1e-5) break;  // rounding floor, see ErrorFallsWithOrder
-    EXPECT_LT(e, previous / 10.0) << "order " << order;
-    previous = e;
+  for (const SegmentEnvironment environment : {SegmentEnvironment::Frozen, SegmentEnvironment::Linear}) {
+    const char* name = environment == SegmentEnvironment::Frozen ? "frozen" : "linear";
+    const DAVector map = as_map(propagate_free_segment(d, x_T0_map, kDay, dT, segment_steps, environment));
+    // d x_f / d T is the right-hand side at the end of the arc: exact for the RK step at dT = 0
+    // (sum of the weights is 1), so only rounding remains.
+    const Eigen::MatrixXd jac = sk::da::jacobian(map);
+    const double rel = (jac.col(6) - f_end).norm() / f_end.norm();
+    std::printf("%s environment: dx_f/dT vs f(x_f, T): relative %.2e\n", name, rel);
+    EXPECT_LT(rel, 1e-12);
+    // Evaluated at (dx, dT = 20 min), against a direct propagation of the same discrete model.
+    const sk::Vec6d direct = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, environment);
+    double previous = 1e300;
+    for (int order = 1; order <= 5; ++order) {
+      const double e =
+          (sk::da::evaluate(sk::da::truncate(map, order), point).head<3>() - direct.head<3>()).norm();
+      std::printf("%s environment: time-span map order %d: position error %.3e m\n", name, order, e);
+      if (previous < 1e-5) break;  // rounding floor, see ErrorFallsWithOrder
+      EXPECT_LT(e, previous / 10.0) << name << " order " << order;
+      previous = e;
+    }
+    // In dT the series converges with a ratio of about n dT ~ 0.09 (mean motion times the offset):
+    // the order-5 remainder is then below |v| dT (0.09)^5 ~ 0.2 m.
+    EXPECT_LT(previous, 0.2) << name;
   }
-  // In dT the series converges with a ratio of about n dT ~ 0.09 (mean motion times the offset):
-  // the order-5 remainder is then below |v| dT (0.09)^5 ~ 0.2 m.
-  EXPECT_LT(previous, 0.2);
 
-  // The price of the frozen environment: the same segment with the environment at the true times.
-  const sk::Vec6d true_time = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, false);
-  const double frozen_error = (direct.head<3>() - true_time.head<3>()).norm();
-  // Prediction (da/dt) dT^3 / 6, da/dt at fixed position from a central difference over the segment.
+  // The price of each environment model: the same segment with the environment at the true times.
+  const sk::Vec6d true_time = propagate_free_segment(d, x_T0, kDay, dt, segment_steps, SegmentEnvironment::TrueTime);
+  const auto model_error = [&](SegmentEnvironment environment) {
+    return (propagate_free_segment(d, x_T0, kDay, dt, segment_steps, environment).head<3>() - true_time.head<3>()).norm();
+  };
+  const double frozen_error = model_error(SegmentEnvironment::Frozen);
+  const double linear_error = model_error(SegmentEnvironment::Linear);
+  // Predictions from the acceleration at a fixed position, r(T0), v(T0). Frozen: the error grows as
+  // (da/dt) s over the segment (s = t - T0), hence a position error (da/dt) dT^3 / 6. Linear: it
+  // grows as e s^2 / dT^2 with e the difference of the true and the extrapolated environment's
+  // accelerations at the end, hence e dT^2 / 12 (the double integral of s^2 over [0, dT]).
   const sk::Vec3d r = x_T0.head<3>(), v = x_T0.tail<3>();
   const double m = d.spacecraft.mass;
   const auto a_at = [&](double t) { return sk::acceleration(d, sk::environment_at(d, t), r, v, m); };
   const sk::Vec3d da_dt = (a_at(kDay + dt) - a_at(kDay)) / dt;
-  const double predicted = da_dt.norm() * dt * dt * dt / 6.0;
+  sk::Vec6d rv;
+  rv << r, v;
+  const sk::Vec3d a_linear_end = sk::da_flow::derivative_linear_environment(d, kDay, dt, rv).tail<3>();
+  const double e_end = (a_at(kDay + dt) - a_linear_end).norm();
+  const double predicted_frozen = da_dt.norm() * dt * dt * dt / 6.0;
+  const double predicted_linear = e_end * dt * dt / 12.0;
   std::printf("frozen environment over dT = %.0f s: %.3e m (predicted %.3e m, da/dt %.2e m/s^3)\n",
-              dt, frozen_error, predicted, da_dt.norm());
+              dt, frozen_error, predicted_frozen, da_dt.norm());
+  std::printf("linear environment over dT = %.0f s: %.3e m (predicted %.3e m, end acceleration error %.2e m/s^2)\n",
+              dt, linear_error, predicted_linear, e_end);
   // The prediction is the leading term; 50 % covers the change of da/dt along the segment (the
   // Earth rotates 5 deg in 20 min) and the satellite's motion relative to the field.
-  EXPECT_NEAR(frozen_error, predicted, 0.5 * predicted);
+  EXPECT_NEAR(frozen_error, predicted_frozen, 0.5 * predicted_frozen);
+  EXPECT_NEAR(linear_error, predicted_linear, 0.5 * predicted_linear);
+  // The first-order environment removes the frozen one's error but for the second-order change of
+  // the Sun and Moon positions and the neglected precession-nutation rate: over 100 times smaller.
+  EXPECT_LT(linear_error, frozen_error / 100.0);
 }
 
 }  // namespace
