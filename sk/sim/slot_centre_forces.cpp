@@ -32,6 +32,10 @@ Vec3d slot_centre_position_gcrf(const SlotFrame& frame, const Epoch& t) {
   return slot_centre_geometry(frame, t).r_gcrf;
 }
 
+Mat3d slot_centre_gcrf_to_rtn(const SlotFrame& frame, const Epoch& t) {
+  return slot_centre_geometry(frame, t).gcrf_to_rtn;
+}
+
 geo::SlotCentreForces slot_centre_forces(const Dynamics& dynamics, const SlotFrame& frame) {
   validate(dynamics);
   geo::SlotCentreForces f;

@@ -19,5 +19,7 @@ geo::SlotCentreForces slot_centre_forces(const Dynamics& dynamics, const SlotFra
 
 // The CIRS position of the virtual satellite expressed in GCRF at t, m.
 Vec3d slot_centre_position_gcrf(const SlotFrame& frame, const Epoch& t);
+// The rotation taking GCRF components to the slot-centre RTN components at t.
+Mat3d slot_centre_gcrf_to_rtn(const SlotFrame& frame, const Epoch& t);
 
 }  // namespace sk::sim

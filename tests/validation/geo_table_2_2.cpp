@@ -87,10 +87,7 @@ geo::SlotCentreForces with_quadrupole_third_body(geo::SlotCentreForces f, const 
       const Vec3d s = body / d;
       a += gm / (d * d * d) * (3.0 * s.dot(r) * s - r);
     }
-    const double alpha = frame.slot_right_ascension(t);
-    const Vec3d u = frame.gcrf_to_cirs(t) * a;
-    return Vec3d(std::cos(alpha) * u.x() + std::sin(alpha) * u.y(),
-                 -std::sin(alpha) * u.x() + std::cos(alpha) * u.y(), u.z());
+    return Vec3d(sim::slot_centre_gcrf_to_rtn(frame, t) * a);
   };
   return f;
 }

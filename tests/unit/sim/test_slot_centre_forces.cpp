@@ -46,11 +46,14 @@ struct SlotCentreSetup {
   }
 };
 
-Mat3d gcrf_to_rtn(const SlotFrame& frame, const Epoch& t) {
-  const double a = frame.slot_right_ascension(t);
+// RTN axes built geometrically (not from α): R along the virtual satellite's position, N the CIRS
+// pole, T = N × R; columns in GCRF.
+Mat3d rtn_axes_gcrf(const SlotFrame& frame, const Epoch& t) {
+  const Vec3d r = slot_centre_position_gcrf(frame, t).normalized();
+  const Vec3d n = frame.gcrf_to_cirs(t).transpose() * Vec3d::UnitZ();
   Mat3d m;
-  m << std::cos(a), std::sin(a), 0.0, -std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
-  return m * frame.gcrf_to_cirs(t);
+  m << r, n.cross(r), n;
+  return m;
 }
 
 TEST(SlotCentreForces, SplitTheTruthForceModelAtTheSlotCentre) {
@@ -71,11 +74,16 @@ TEST(SlotCentreForces, SplitTheTruthForceModelAtTheSlotCentre) {
     if (nu < 1.0) ++shadowed;
     const Vec3d split_rtn =
         f.geopotential_rtn(t) + f.third_body_rtn(t) + nu * f.srp_unshadowed_rtn(t);
-    const Vec3d split = gcrf_to_rtn(s.frame, t).transpose() * split_rtn;
+    const Vec3d split = rtn_axes_gcrf(s.frame, t) * split_rtn;
     // 1e-15 m/s²: both sides subtract the same 0.22 m/s² Kepler term; what is left is rounding
     // of the field evaluation and the rotations (~1e-17 relative to 0.22 m/s² per operation).
     EXPECT_LT((split - truth).norm(), 1e-15) << dt;
 
+    // The exported rotation is the same frame; 1e-14 covers rounding and the slight
+    // non-orthogonality of the elementwise-interpolated Q(t) (~1e-15).
+    EXPECT_LT((slot_centre_gcrf_to_rtn(s.frame, t) * rtn_axes_gcrf(s.frame, t) - Mat3d::Identity())
+                  .norm(),
+              1e-14);
     // Over the slot longitude, on the equator, at a_geo.
     const auto ll = s.frame.longitude_latitude(t, r);
     EXPECT_NEAR(ll.longitude_offset, 0.0, 1e-12);
