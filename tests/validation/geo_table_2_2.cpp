@@ -126,6 +126,13 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
           max_abs(quadrupole, &geo::SlotCentreTables::osculating_to_mean_third_body));
     print("  this map with P2 only", quadrupole.max_abs_osculating_to_mean());
   }
+  {
+    // Diagnostic: sensitivity to the lunar/solar theory (Meeus ch. 25/47 instead of M&G).
+    Dynamics d = year.dynamics(true, true);
+    d.ephemeris = make_meeus_ephemeris();
+    const geo::SlotCentreTables meeus(sim::slot_centre_forces(d, year.frame), year.begin, year.end);
+    print("  this map, Meeus Sun/Moon", meeus.max_abs_osculating_to_mean());
+  }
   // Diagnostic: ΔL̇ = Δn − 2 u_r/(n a) (eq. 2.11); which of the two feeds the ΔL maximum.
   for (const int keep : {0, 1}) {
     geo::SlotCentreForces f = sim::slot_centre_forces(year.dynamics(true, true), year.frame);
