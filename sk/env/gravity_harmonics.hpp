@@ -65,8 +65,11 @@ class SphericalHarmonicGravity {
     std::vector<Term<K>> terms;  // column by column: m = 0..order, n = m..degree
   };
 
+  // inv_r2, inv_r (when given) receive 1/r² and 1/r as computed for the recursion, so that the
+  // central term need not compute them again (3 products and two series in DA).
   template <int K, class T>
-  std::array<T, K> sweep(const Table<K>& table, const Vec3<T>& r) const;
+  std::array<T, K> sweep(const Table<K>& table, const Vec3<T>& r, T* inv_r2_out = nullptr,
+                         T* inv_r_out = nullptr) const;
   // s += c x; for the DA type in one pass (its add_multiple, found by argument-dependent lookup)
   // rather than through a scaled temporary. The same roundings either way.
   template <class T>
@@ -90,7 +93,8 @@ class SphericalHarmonicGravity {
 // ----- template definitions ----------------------------------------------------------------------
 
 template <int K, class T>
-std::array<T, K> SphericalHarmonicGravity::sweep(const Table<K>& table, const Vec3<T>& r) const {
+std::array<T, K> SphericalHarmonicGravity::sweep(const Table<K>& table, const Vec3<T>& r, T* inv_r2_out,
+                                                 T* inv_r_out) const {
   using std::sqrt;
   const T& x = r(0);
   const T& y = r(1);
@@ -105,7 +109,10 @@ std::array<T, K> SphericalHarmonicGravity::sweep(const Table<K>& table, const Ve
 
   std::array<T, K> sum;
   sum.fill(zero);
-  T v_mm = radius_ * sqrt(inv_r2);  // V̄_00 = R/r
+  const T inv_r = sqrt(inv_r2);
+  T v_mm = radius_ * inv_r;  // V̄_00 = R/r
+  if (inv_r2_out) *inv_r2_out = inv_r2;
+  if (inv_r_out) *inv_r_out = inv_r;
   T w_mm = zero;
   const Term<K>* t = table.terms.data();
   for (int m = 0; m <= table.order; ++m) {
@@ -142,17 +149,16 @@ std::array<T, K> SphericalHarmonicGravity::sweep(const Table<K>& table, const Ve
 
 template <class T>
 Vec3<T> SphericalHarmonicGravity::sum_acceleration(const Vec3<T>& r, bool with_central) const {
-  using std::sqrt;
   if constexpr (std::is_same_v<T, double>) {
     const double r2 = r.squaredNorm();
     if (!(r2 > 0.0) || !std::isfinite(r2))
       throw NumericalError("gravity acceleration: position is zero or not finite");
   }
-  const std::array<T, 3> a = sweep(first_, r);
+  T inv_r2 = 0.0, inv_r = 0.0;
+  const std::array<T, 3> a = sweep(first_, r, &inv_r2, &inv_r);
   Vec3<T> result(a[0], a[1], a[2]);
   if (with_central) {
-    const T inv_r2 = 1.0 / (r(0) * r(0) + r(1) * r(1) + r(2) * r(2));
-    const T k = (-central_gm_ * inv_r2) * sqrt(inv_r2);  // −GM/r³
+    const T k = (-central_gm_ * inv_r2) * inv_r;  // −GM/r³
     result(0) += k * r(0);
     result(1) += k * r(1);
     result(2) += k * r(2);
