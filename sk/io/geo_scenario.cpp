@@ -275,6 +275,8 @@ sim::ConvexSettings parse_convex(StrictTable& t) {
   c.avoid_eclipse_firing = t.boolean("avoid_eclipse_firing", true);
   c.first_day_weight = t.bounded("first_day_weight", 1.0, 0.0, 1.0, true);
   c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 8, 1024));
+  c.window_weight = t.bounded("window_weight", 0.1, 0.0, 1e9, true);
+  c.target_weight = t.bounded("target_weight", 1e3, 0.0, 1e9, true);
   c.horizon = t.bounded("horizon_days", 1.0, 0.0, 400.0, true) * 86400.0;
   c.replan_interval = t.bounded("replan_hours", 6.0, 0.0, 9600.0, true) * 3600.0;
   return c;
@@ -321,6 +323,15 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
     } else {
       t.fail_key("frame", "unknown frame '" + frame + "' for the initial elements (CIRS or EME2000)");
     }
+    const std::string kind = t.string("elements", "osculating");
+    if (kind != "osculating" && kind != "mean")
+      t.fail_key("elements", "must be \"osculating\" or \"mean\"");
+    s.initial_elements_mean = kind == "mean";
+    s.initial_e_on_spp_circle = t.boolean("e_on_spp_circle", false);
+    if (s.initial_e_on_spp_circle && !s.initial_elements_mean)
+      t.fail_key("e_on_spp_circle", "needs elements = \"mean\"");
+    if (s.initial_elements_mean && s.initial_frame != sim::InitialElementFrame::cirs)
+      t.fail_key("elements", "mean initial elements are given in the CIRS frame");
     s.initial_elements.dn = t.bounded("dn_rad_s", 0.0, -1e-5, 1e-5);
     s.initial_elements.ex = t.bounded("ex", 0.0, -0.1, 0.1);
     s.initial_elements.ey = t.bounded("ey", 0.0, -0.1, 0.1);
@@ -368,6 +379,9 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
       c.finish();
     }
     t.finish();
+    if (s.initial_elements_mean && s.planner != "convex")
+      throw InputError(source_name, t.line("planner"), "initial_state.elements",
+                       "mean initial elements need the convex planner (its osculating-to-mean map)");
     if (s.thrusters.name != "REF" && (s.planner == "conventional" || s.convex.mode == sim::ConvexMode::split))
       throw InputError(source_name, t.line("planner"), "strategy.planner",
                        "the conventional planner (and the convex planner in split mode) needs the REF "

@@ -73,6 +73,8 @@ struct Planning {
     p.mean_elements = c.mean_elements;
     p.osculating_to_mean = [this](const Epoch& t) { return tables.osculating_to_mean(t); };
     p.polygon_sides = c.polygon_sides;
+    p.window_weight = c.window_weight;
+    p.target_weight = c.target_weight;
     auto e_centre = [this](const Epoch& t) {
       return scenario.convex.spp ? spp_point(t) : Eigen::Vector2d::Zero();
     };
@@ -175,7 +177,14 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
   planning.environment.a_geo = std::cbrt(constants::gm_earth / (era_rate * era_rate));
 
   OrbitDetermination od(scenario.orbit_determination, out.seed);
-  TruthRun truth(scenario, options, frame, truth_dynamics, out);
+  Vec6d start_state = initial_state(scenario, frame);
+  if (scenario.initial_elements_mean) {
+    Vec6d x = orbit::to_vector(scenario.initial_elements);
+    if (scenario.initial_e_on_spp_circle) x.segment<2>(1) = planning.spp_point(scenario.epoch);
+    x += tables.osculating_to_mean(scenario.epoch);
+    start_state = frame.state_from_elements(scenario.epoch, orbit::synchronous_from_vector(x));
+  }
+  TruthRun truth(scenario, options, frame, truth_dynamics, out, start_state);
 
   if (c.mode == ConvexMode::split) {
     // Table 4.5 "cvx": the conventional schedule, one LP per burn day. NS: mean i = 0 at the end

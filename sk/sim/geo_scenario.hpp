@@ -71,6 +71,12 @@ struct ConvexSettings {
   bool avoid_eclipse_firing = true;  // seed-002 Table 4.8
   double first_day_weight = 1.0;     // W_τ on the first burn day of a plan (< 1 prefers it)
   int polygon_sides = 32;
+  // w_c of the window hinge slacks (m/s per unit of normalised violation at one node) and W_a of
+  // the target slacks (seed-002 Problem 4.6: "high"; the thesis gives no values).
+  // Default w_c: 0.1 m/s per node and half-width, so that an error-induced violation is recovered
+  // over about a day instead of at the first node (which, with execution errors, feeds back into
+  // new violations: docs/notes/geo.md).
+  double window_weight = 0.1, target_weight = 1e3;
   double horizon = 86400.0;           // receding mode
   double replan_interval = 21600.0;   // receding mode
 };
@@ -98,6 +104,11 @@ struct GeoScenario {
   // Frame the initial elements are given in: CIRS with the Earth rotation angle (true equator, the
   // frame the simulator works in), or EME2000 with the Greenwich mean sidereal angle (seed-002 §2.1).
   InitialElementFrame initial_frame = InitialElementFrame::cirs;
+  // The initial elements are mean elements (osculating = given + x^o2m at the epoch); with
+  // initial_e_on_spp_circle their e is replaced by the SPP point of the epoch (strategy.spp_radius
+  // towards the Sun), the start the seed-002 runs intend (Table 4.3 note). Convex planner only.
+  bool initial_elements_mean = false;
+  bool initial_e_on_spp_circle = false;
   SpacecraftParameters spacecraft;
   maneuver::ThrusterLayout thrusters;
   std::string planner = "conventional";

@@ -100,7 +100,9 @@ void check_scenario(const GeoScenario& s) {
   geo::check_slot(s.slot);
   if (!(s.duration > 0.0)) throw InputError(s.source, 0, "time.duration_days", "must be positive");
   if (s.schedule.days.empty()) throw InputError(s.source, 0, "strategy.schedule", "is empty");
-  if (s.schedule.days.front() != maneuver::DayActivity::orbit_determination)
+  // The conventional planner plans on OD days; the convex planner plans at every cycle start (or
+  // replanning epoch) from the OD of that instant, its OD days are days without firing.
+  if (s.planner == "conventional" && s.schedule.days.front() != maneuver::DayActivity::orbit_determination)
     throw InputError(s.source, 0, "strategy.schedule",
                      "the first day of the cycle must be an orbit-determination day (\"OD\")");
   if (s.planner != "conventional" && s.planner != "convex")
@@ -147,7 +149,7 @@ SimulationResults run_simulation(const GeoScenario& scenario, const RunOptions& 
       geo::j22_longitude_acceleration(scenario.slot.longitude) >= 0.0 ? 1.0 : -1.0;
 
   detail::OrbitDetermination od(scenario.orbit_determination, out.seed);
-  detail::TruthRun truth(scenario, options, frame, truth_dynamics, out);
+  detail::TruthRun truth(scenario, options, frame, truth_dynamics, out, detail::initial_state(scenario, frame));
 
   // AT1 of seed-002 Table 4.1: the luni-solar offsets at the slot centre, once per run.
   geo::LongPeriodOffsets offsets;

@@ -9,7 +9,7 @@
 namespace sk::sim::detail {
 
 TruthRun::TruthRun(const GeoScenario& scenario, const RunOptions& options, const SlotFrame& frame,
-                   const Dynamics& dynamics, SimulationResults& out)
+                   const Dynamics& dynamics, SimulationResults& out, const Vec6d& initial_state)
     : scenario_(scenario),
       options_(options),
       frame_(frame),
@@ -17,7 +17,7 @@ TruthRun::TruthRun(const GeoScenario& scenario, const RunOptions& options, const
       out_(out),
       // A stream of its own (seed + 1) so that execution errors do not shift the OD draws.
       execution_rng_(out.seed + 1),
-      state_(initial_state(scenario, frame)),
+      state_(initial_state),
       mass_(scenario.spacecraft.mass),
       now_(scenario.epoch) {
   integrator_.kind = propagate::IntegratorKind::RK4;

@@ -19,8 +19,9 @@ namespace sk::sim::detail {
 // The truth trajectory of one run: executes burns, samples the box metrics, timeline and ephemeris.
 class TruthRun {
  public:
+  // Starts from `initial_state` (GCRF) at the scenario's epoch.
   TruthRun(const GeoScenario& scenario, const RunOptions& options, const SlotFrame& frame,
-           const Dynamics& dynamics, SimulationResults& out);
+           const Dynamics& dynamics, SimulationResults& out, const Vec6d& initial_state);
 
   const Epoch& now() const { return now_; }
   const Vec6d& state() const { return state_; }
