@@ -133,14 +133,16 @@ void BM_LpWarmSolve(benchmark::State& state) {
 }
 
 // (variables, rows, nonzeros per row): the brief's 7-day cycle at 1,080 s (4N = 2,240 thrust
-// variables, ~2,000 window rows, ~50k nonzeros), and a ten-times larger program.
-#define SK_LP_SIZES ->Args({2240, 2000, 25})->Args({22400, 20000, 25})->Unit(benchmark::kMillisecond)
+// variables, ~2,000 window rows, ~50k nonzeros), and a three-times larger program (a random
+// 22,400 × 20,000 program needed more than 7 CPU minutes cold: its LU fill is far denser than a
+// planner's block structure).
+#define SK_LP_SIZES ->Args({2240, 2000, 25})->Args({6720, 6000, 25})->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_LpLoadOnly) SK_LP_SIZES;
 BENCHMARK(BM_LpColdSolve)
     ->Args({2240, 2000, 25, 0})
     ->Args({2240, 2000, 25, 1})
     ->Args({2240, 2000, 25, 2})
-    ->Args({22400, 20000, 25, 0})
+    ->Args({6720, 6000, 25, 0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LpWarmSolve) SK_LP_SIZES;
 
