@@ -1,7 +1,8 @@
 // The equations of motion of an Earth satellite: the sum of the force-model pieces of forces.hpp
 // (central or spherical-harmonic Earth gravity evaluated in ITRF, Sun and Moon point masses, cannonball
 // SRP with an Earth shadow, co-rotating drag, finite thrust) in GCRF, templated on the scalar type,
-// plus the position gradient ∂a/∂r used by the variational equations (gravity and third bodies).
+// plus the position gradient ∂a/∂r used by the variational equations (gravity and third bodies),
+// and the DA expansion of the acceleration, also at a DA-valued time (seed-000 eqs. 4.16–4.17).
 #pragma once
 
 #include <functional>
