@@ -12,6 +12,7 @@
 // numbers that amplifies the SRP/shadow and o2m modelling differences (as in Table 4.5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +31,7 @@ using namespace sk;
 
 struct Case {
   const char* name;
+  maneuver::ThrusterLayout layout;  // empty name: the scenario's REF layout
   double e_tol, i_tol, dl_tol;
   bool mean;
   bool schedule;  // 1 day out of 14 for NS and EW
@@ -65,7 +67,7 @@ Outcome solve_case(const Case& c) {
   p.free_initial_state = true;
   p.periodic = true;
   p.periodic_in_mean_elements = true;
-  p.thrusters = scenario.thrusters;
+  p.thrusters = c.layout.name.empty() ? scenario.thrusters : c.layout;
   p.mass = scenario.spacecraft.mass;
   p.mean_elements = c.mean;
   p.osculating_to_mean = [&tables](const Epoch& t) { return tables.osculating_to_mean(t); };
@@ -98,6 +100,8 @@ Outcome solve_case(const Case& c) {
     ++count;
   }
   out.sun_alignment = count > 0 ? cos_sum / count : 0.0;
+  if (!c.layout.name.empty())
+    std::printf("%s: total ΔV %.3f m/s\n", c.name, s.delta_v);
   std::printf("%s: %s, ΔV NS %.3f (thesis %.2f) EW %.3f (thesis %.2f) m/s, SPP alignment %.3f, LP %d vars %d rows "
               "%ld nnz, %d iterations, %.1f s (model + LP)\n",
               c.name, optim::to_string(s.status), s.delta_v_ns, c.dv_ns, s.delta_v_ew, c.dv_ew, out.sun_alignment,
@@ -117,9 +121,32 @@ void check(const Case& c) {
   EXPECT_GT(o.sun_alignment, std::cos(30.0 * constants::deg));
 }
 
-TEST(GeoTable4_7, MSA) { check({"MSA", 0.32e-3, 1.22e-3, 0.6e-3, false, false, 48.05, 2.80}); }
-TEST(GeoTable4_7, MSB) { check({"MSB", 0.20e-3, 0.69e-3, 0.4e-3, true, false, 48.05, 2.99}); }
-TEST(GeoTable4_7, MSC) { check({"MSC", 0.32e-3, 1.22e-3, 0.6e-3, false, true, 48.06, 2.81}); }
-TEST(GeoTable4_7, MSD) { check({"MSD", 0.20e-3, 0.69e-3, 0.4e-3, true, true, 48.06, 3.04}); }
+TEST(GeoTable4_7, MSA) { check({"MSA", {}, 0.32e-3, 1.22e-3, 0.6e-3, false, false, 48.05, 2.80}); }
+TEST(GeoTable4_7, MSB) { check({"MSB", {}, 0.20e-3, 0.69e-3, 0.4e-3, true, false, 48.05, 2.99}); }
+TEST(GeoTable4_7, MSC) { check({"MSC", {}, 0.32e-3, 1.22e-3, 0.6e-3, false, true, 48.06, 2.81}); }
+TEST(GeoTable4_7, MSD) { check({"MSD", {}, 0.20e-3, 0.69e-3, 0.4e-3, true, true, 48.06, 3.04}); }
+
+// §4.4.2, Figs. 4.18–4.20: four 80 mN thrusters canted by γ = 45° (3,000 kg), MSA windows, β swept.
+// Thesis: ΔV flat at ≈ 68.02 m/s for β ∈ [5°, 90°], above the bound NS ΔV / cos γ = 67.97 m/s.
+// Asserted: within 1 % of 68.02 at each β, above our own bound (this file's MSA NS ΔV / cos γ),
+// and flat — the spread over β ∈ [5°, 90°] below 0.5 %.
+TEST(GeoTable4_7, LowThrustBetaSweep) {
+  const Case ref{"MSA", {}, 0.32e-3, 1.22e-3, 0.6e-3, false, false, 48.05, 2.80};
+  const double bound = solve_case(ref).solution.delta_v_ns / std::cos(45.0 * constants::deg);
+  double lo = 1e9, hi = 0.0;
+  for (double beta_deg : {5.0, 10.0, 45.0, 90.0}) {
+    Case c = ref;
+    c.name = "low thrust";
+    c.layout = maneuver::canted_layout("canted", 45.0 * constants::deg, beta_deg * constants::deg, 0.08, 60.0, 1600.0);
+    const Outcome o = solve_case(c);
+    ASSERT_EQ(o.solution.status, optim::LpStatus::optimal);
+    std::printf("  β = %4.1f°: ΔV %.3f m/s (bound %.3f)\n", beta_deg, o.solution.delta_v, bound);
+    EXPECT_NEAR(o.solution.delta_v, 68.02, 0.01 * 68.02) << "β = " << beta_deg;
+    EXPECT_GT(o.solution.delta_v, bound * (1.0 - 1e-6)) << "β = " << beta_deg;
+    lo = std::min(lo, o.solution.delta_v);
+    hi = std::max(hi, o.solution.delta_v);
+  }
+  EXPECT_LT((hi - lo) / lo, 5e-3);
+}
 
 }  // namespace
