@@ -6,5 +6,6 @@ foreach(src IN LISTS bench_srcs)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE ${mods} benchmark::benchmark benchmark::benchmark_main)
-  target_compile_definitions(bench_${name} PRIVATE SK_SHARED_DATA_DIR="${SK_SHARED_DATA_DIR}")
+  target_compile_definitions(bench_${name} PRIVATE SK_SHARED_DATA_DIR="${SK_SHARED_DATA_DIR}"
+                                                    SK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

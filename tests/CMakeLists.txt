@@ -34,6 +34,13 @@ set_tests_properties(cli.help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "co
 add_test(NAME cli.run.default COMMAND stationkeep run -q -o ${CMAKE_BINARY_DIR}/cli-run)
 set_tests_properties(cli.run.default PROPERTIES LABELS validation
                      PASS_REGULAR_EXPRESSION "north-south.*east-west.*results written")
+# The convex planner's scenarios (seed-002 Tables 4.9 and 4.11) for the REF, A and B layouts.
+foreach(case IN ITEMS convex-ref convex-a convex-b rhc-ref rhc-a rhc-b)
+  add_test(NAME cli.run.${case} COMMAND stationkeep run ${PROJECT_SOURCE_DIR}/examples/geo-${case}.toml
+           -q -o ${CMAKE_BINARY_DIR}/cli-run-${case})
+  set_tests_properties(cli.run.${case} PROPERTIES LABELS validation
+                       PASS_REGULAR_EXPRESSION "north-south.*east-west.*results written")
+endforeach()
 add_test(NAME cli.run.bad_scenario COMMAND stationkeep run
          ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDMExample1.txt -q -o ${CMAKE_BINARY_DIR}/cli-run-bad)
 set_tests_properties(cli.run.bad_scenario PROPERTIES LABELS unit
