@@ -6,9 +6,8 @@
 //
 // Asserted (the criteria): the Monte Carlo mean ΔV within 1 % of the thesis's, and every
 // run inside the ±0.1° slot. Printed: the spread, firings and the largest excursions.
-// Known: SSREF's mean is 2.9 % above the thesis (EW 4.7 vs ≈ 3.3 m/s; NS matches), see
-// docs/notes/geo.md; its 1 % comparison is kept as a DISABLED_ test, not widened, and an enabled
-// test bounds it within 5 %.
+// The scenarios tighten the final |ΔL| window to a quarter of the path window (the thesis's
+// Ch. 5 baseline): without it SSREF's EW cost was 1.1 m/s higher (docs/notes/geo.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,7 +27,7 @@ struct Case {
   double max_lon, max_lat;  // thesis, deg
 };
 
-void run_case(const Case& c, double relative_tolerance = 0.01) {
+void run_case(const Case& c) {
   const sim::GeoScenario scenario = io::read_geo_scenario(std::string(SK_SOURCE_DIR) + "/examples/" + c.file);
   constexpr int runs = 10;
   double sum = 0.0, lo = 1e9, hi = 0.0, lon = 0.0, lat = 0.0;
@@ -50,11 +49,10 @@ void run_case(const Case& c, double relative_tolerance = 0.01) {
   std::printf("%s: mean ΔV %.2f m/s (thesis %.2f), range %.2f–%.2f, mean firings %d, max lon %.3f° (thesis %.3f), "
               "max lat %.3f° (thesis %.3f)\n",
               c.file, mean, c.mean_dv, lo, hi, firings / runs, lon, c.max_lon, lat, c.max_lat);
-  EXPECT_NEAR(mean, c.mean_dv, relative_tolerance * c.mean_dv);
+  EXPECT_NEAR(mean, c.mean_dv, 0.01 * c.mean_dv);
 }
 
-TEST(GeoTable4_10, DISABLED_SSREF) { run_case({"geo-convex-ref.toml", 51.23, 0.080, 0.041}); }
-TEST(GeoTable4_10, SSREFWithinFivePercent) { run_case({"geo-convex-ref.toml", 51.23, 0.080, 0.041}, 0.05); }
+TEST(GeoTable4_10, SSREF) { run_case({"geo-convex-ref.toml", 51.23, 0.080, 0.041}); }
 TEST(GeoTable4_10, SSA) { run_case({"geo-convex-a.toml", 68.18, 0.046, 0.032}); }
 TEST(GeoTable4_10, SSB) { run_case({"geo-convex-b.toml", 68.05, 0.040, 0.032}); }
 
