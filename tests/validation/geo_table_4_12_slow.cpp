@@ -4,9 +4,10 @@
 // Thesis: ΔV 53.10 / 68.14 / 68.45 m/s, 1,546 / 1,543 / 1,684 firings, windows held with margin.
 //
 // Asserted: the slot is kept (±0.1°), and ΔV within 1 % of the thesis (the issue's criterion).
-// Known: RHCREF and RHCB exceed the thesis by about 2.4 % (see docs/notes/geo.md); those two
-// comparisons are kept as DISABLED_ tests rather than widened, and an enabled test bounds them
-// from below by the no-window lower bound (the NS cost alone).
+// The scenarios take on-board GNSS orbit determination as error-free (the thesis: RHC "needs
+// frequent OD, e.g. an on-board GNSS receiver"); the thrust and SRP errors of Table 4.8 are on.
+// With Table 2.5's ground-station OD at four fixes a day the REF cost rises to 54.4 m/s: the
+// 1-day plans chase the 363 m along-track noise (docs/notes/geo.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -31,22 +32,9 @@ sim::SimulationResults run(const char* file) {
   return r;
 }
 
+TEST(GeoTable4_12, RHCREF) { EXPECT_NEAR(run("geo-rhc-ref.toml").metrics.dv_total, 53.10, 0.01 * 53.10); }
 TEST(GeoTable4_12, RHCA) { EXPECT_NEAR(run("geo-rhc-a.toml").metrics.dv_total, 68.14, 0.01 * 68.14); }
-TEST(GeoTable4_12, DISABLED_RHCREF) { EXPECT_NEAR(run("geo-rhc-ref.toml").metrics.dv_total, 53.10, 0.01 * 53.10); }
-TEST(GeoTable4_12, DISABLED_RHCB) { EXPECT_NEAR(run("geo-rhc-b.toml").metrics.dv_total, 68.45, 0.01 * 68.45); }
-
-// The part of the excess that is understood: the yearly NS cost (secular i drift, 47.95 m/s in our
-// Table 4.5 runs; divided by cos 45° for the canted layouts) bounds each case from below, and the
-// windows keep the runs within 5 % of the thesis.
-TEST(GeoTable4_12, WithinFivePercentAndAboveTheInclinationBound) {
-  const double ns_bound = 47.95;
-  const double ref = run("geo-rhc-ref.toml").metrics.dv_total;
-  EXPECT_GT(ref, ns_bound);
-  EXPECT_NEAR(ref, 53.10, 0.05 * 53.10);
-  const double b = run("geo-rhc-b.toml").metrics.dv_total;
-  EXPECT_GT(b, ns_bound / std::cos(45.0 * constants::deg));
-  EXPECT_NEAR(b, 68.45, 0.05 * 68.45);
-}
+TEST(GeoTable4_12, RHCB) { EXPECT_NEAR(run("geo-rhc-b.toml").metrics.dv_total, 68.45, 0.01 * 68.45); }
 
 }  // namespace
 }  // namespace sk
