@@ -84,4 +84,29 @@ std::vector<Vec6d> DiscreteLtvModel::propagate(const Vec6d& x0, const Eigen::Mat
   return x;
 }
 
+StackedLtv stacked_form(const DiscreteLtvModel& model, const Eigen::Matrix3Xd& gamma) {
+  const int n = model.steps();
+  const auto m = gamma.cols();
+  StackedLtv s;
+  s.F = Eigen::MatrixXd::Zero(6 * n, 6);
+  s.H = Eigen::MatrixXd::Zero(6 * n, 3 * n);
+  s.J = Eigen::MatrixXd::Zero(6 * n, 6 * n);
+  s.gamma_tot = Eigen::MatrixXd::Zero(3 * n, m * n);
+  s.d_tot.resize(6 * n);
+  const double h = model.step_size();
+  for (int i = 1; i <= n; ++i) {
+    s.F.block<6, 6>(6 * (i - 1), 0) = ltv_transition(i * h);
+    for (int j = 0; j < i; ++j) {
+      const Mat6d phi = ltv_transition((i - j - 1) * h);
+      s.H.block<6, 3>(6 * (i - 1), 3 * j) = phi * model.step(j).input;
+      s.J.block<6, 6>(6 * (i - 1), 6 * j) = phi;
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    s.gamma_tot.block(3 * k, m * k, 3, m) = gamma;
+    s.d_tot.segment<6>(6 * k) = model.step(k).disturbance;
+  }
+  return s;
+}
+
 }  // namespace sk::geo

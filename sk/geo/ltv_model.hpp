@@ -62,4 +62,16 @@ class DiscreteLtvModel {
   std::vector<LtvStep> steps_;
 };
 
+// The stacked form of eq. (2.36)/(2.52) over the whole horizon, x_tot = F x_0 + H Γ_tot τ_tot +
+// J d_tot with x_tot = (x_1 … x_N), τ_tot = (τ_0 … τ_{N−1}), d_tot = (d̃_0 … d̃_{N−1}):
+// F = [Ã; Ã²; …] (6N×6), H block lower-triangular with blocks Ã^{i−j−1} B̃_j (6N×3N), J block
+// lower-triangular with blocks Ã^{i−j−1} (6N×6N, acting on the d̃_k), Γ_tot = diag(Γ) (3N×n_thr N)
+// with Γ = unit directions × thrust / mass (eq. 2.51, 2.53). Dense: for inspection and tests; the
+// planner uses the block-sparse multiple-shooting form instead (seed-002 eq. 4.47).
+struct StackedLtv {
+  Eigen::MatrixXd F, H, J, gamma_tot;
+  Eigen::VectorXd d_tot;
+};
+StackedLtv stacked_form(const DiscreteLtvModel& model, const Eigen::Matrix3Xd& gamma);
+
 }  // namespace sk::geo

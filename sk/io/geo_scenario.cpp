@@ -259,6 +259,14 @@ sim::ConvexSettings parse_convex(StrictTable& t) {
   c.e_tolerance = t.bounded("e_tolerance", 0.0, 0.0, 0.1);
   c.i_tolerance = t.bounded("i_tolerance_rad", 0.0, 0.0, 0.1);
   c.dl_tolerance = t.bounded("dl_tolerance_rad", 4.0e-4, 0.0, 0.1);
+  c.dn_window = t.has("dn_min_rad_s") || t.has("dn_max_rad_s");
+  if (c.dn_window) {
+    if (!t.has("dn_min_rad_s")) t.fail_missing("dn_min_rad_s");
+    if (!t.has("dn_max_rad_s")) t.fail_missing("dn_max_rad_s");
+    c.dn_min = t.bounded("dn_min_rad_s", 0.0, -1e-5, 1e-5);
+    c.dn_max = t.bounded("dn_max_rad_s", 0.0, -1e-5, 1e-5);
+    if (!(c.dn_max > c.dn_min)) t.fail_key("dn_max_rad_s", "must be above dn_min_rad_s");
+  }
   c.final_e = parse_final(t, "final_e", sim::FinalConstraint::fixed);
   c.final_i = parse_final(t, "final_i", sim::FinalConstraint::fixed);
   c.final_dl = parse_final(t, "final_dl", sim::FinalConstraint::free);

@@ -80,6 +80,7 @@ struct Planning {
     };
     if (c.e_tolerance > 0.0) p.path.eccentricity = geo::CircleWindow{c.e_tolerance, e_centre};
     if (c.i_tolerance > 0.0) p.path.inclination = geo::CircleWindow{c.i_tolerance, {}};
+    if (c.dn_window) p.path.delta_n = geo::ScalarWindow{c.dn_min, c.dn_max};
     if (c.dl_tolerance > 0.0) p.path.mean_longitude = geo::ScalarWindow{-c.dl_tolerance, c.dl_tolerance};
     if (c.final_e == FinalConstraint::fixed) p.final_targets.eccentricity = e_centre;
     if (c.final_e == FinalConstraint::window) p.final_window.eccentricity = geo::CircleWindow{c.final_e_tolerance, e_centre};

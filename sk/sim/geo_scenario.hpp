@@ -65,6 +65,8 @@ struct ConvexSettings {
   bool spp = false;           // centre the e-window and final e target on the SPP circle
   // Path windows (0 = none): e radius, i radius (rad), |ΔL| half-width (rad).
   double e_tolerance = 0.0, i_tolerance = 0.0, dl_tolerance = 4.0e-4;
+  bool dn_window = false;               // path window dn_min ≤ Δn ≤ dn_max (rad/s)
+  double dn_min = 0.0, dn_max = 0.0;
   FinalConstraint final_e = FinalConstraint::fixed, final_i = FinalConstraint::fixed,
                   final_dl = FinalConstraint::free;
   double final_e_tolerance = 0.0, final_i_tolerance = 0.0, final_dl_tolerance = 0.0;

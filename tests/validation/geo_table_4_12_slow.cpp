@@ -1,6 +1,6 @@
 // seed-002 Table 4.12 (§4.4.4): receding-horizon control — 1-day horizon re-planned every 6 h with
 // the first quarter executed, mean windows e 0.05e-3, i 0.05 mrad, |ΔL| 0.1 mrad, zero final e, i
-// and ΔL, the errors of Table 4.8; cases RHCREF / RHCA / RHCB (examples/geo-rhc-{ref,a,b}.toml).
+// and ΔL, the thrust and SRP errors of Table 4.8; cases RHCREF / RHCA / RHCB (examples/geo-rhc-{ref,a,b}.toml).
 // Thesis: ΔV 53.10 / 68.14 / 68.45 m/s, 1,546 / 1,543 / 1,684 firings, windows held with margin.
 //
 // Asserted: the slot is kept (±0.1°), and ΔV within 1 % of the thesis (the criterion).

@@ -106,6 +106,30 @@ TEST(LtvModel, ControlThroughZeroOrderHold) {
   EXPECT_NEAR(x(4), 0.0, 1e-12);
 }
 
+// Eq. (2.52): the stacked form reproduces sequential stepping of (2.32) with thrust through Γ.
+TEST(LtvModel, StackedFormEqualsSequentialStepping) {
+  const auto env = constant_acceleration(Vec3d(-8.3e-6, 5e-8, 1e-7), 0.4);
+  const int n = 24;
+  const sk::geo::DiscreteLtvModel model(env, Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0), 1080.0, n);
+  Eigen::Matrix3Xd gamma(3, 2);  // two thrusters, N and E, 10 N on 3,000 kg
+  gamma << 0, 0, 0, 10.0 / 3000.0, 10.0 / 3000.0, 0;
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(2 * n);
+  tau(2 * 3) = 0.7;      // N over interval 3
+  tau(2 * 10 + 1) = 0.4;  // E over interval 10
+  const Vec6d x0(1e-9, 1e-4, -2e-4, 3e-4, 1e-4, 5e-5);
+  const auto stacked = sk::geo::stacked_form(model, gamma);
+  ASSERT_EQ(stacked.F.rows(), 6 * n);
+  ASSERT_EQ(stacked.H.cols(), 3 * n);
+  ASSERT_EQ(stacked.gamma_tot.cols(), 2 * n);
+  const Eigen::VectorXd x = stacked.F * x0 + stacked.H * stacked.gamma_tot * tau + stacked.J * stacked.d_tot;
+  Eigen::Matrix3Xd u = Eigen::Matrix3Xd::Zero(3, n);
+  for (int k = 0; k < n; ++k) u.col(k) = gamma * tau.segment<2>(2 * k);
+  const auto seq = model.propagate(x0, u);
+  for (int k = 1; k <= n; ++k)
+    for (int e = 0; e < 6; ++e)
+      EXPECT_NEAR(x(6 * (k - 1) + e), seq[static_cast<std::size_t>(k)](e), 1e-15 + 1e-12 * std::abs(seq[static_cast<std::size_t>(k)](e)));
+}
+
 TEST(LtvModel, RejectsBadInput) {
   auto env = constant_acceleration(Vec3d::Zero(), 0.0);
   EXPECT_THROW(sk::geo::DiscreteLtvModel(env, Epoch::from_calendar(2010, 3, 1), 0.0, 5), sk::InputError);

@@ -150,3 +150,72 @@ TEST(GeoScenario, ReadsACustomCovariance) {
 
 }  // namespace
 }  // namespace sk::io
+
+namespace sk::io {
+namespace {
+
+std::string convex_example(const char* name) {
+  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/" + name, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string convex_edited(const std::string& from, const std::string& to) {
+  std::string t = convex_example("geo-convex-a.toml");
+  const auto pos = t.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return t.replace(pos, from.size(), to);
+}
+
+// examples/geo-convex-a.toml carries seed-002 Table 4.9 (SSA) and Table 4.8.
+TEST(GeoScenario, ConvexExampleCarriesTables4_8And4_9) {
+  const sim::GeoScenario s = parse_geo_scenario(convex_example("geo-convex-a.toml"), "a.toml");
+  EXPECT_EQ(s.planner, "convex");
+  EXPECT_EQ(s.convex.mode, sim::ConvexMode::cycle);
+  EXPECT_EQ(s.convex.step, 1080.0);
+  EXPECT_EQ(s.convex.cer, 10);
+  EXPECT_TRUE(s.convex.mean_elements);
+  EXPECT_FALSE(s.convex.spp);
+  EXPECT_EQ(s.convex.dl_tolerance, 4.0e-4);
+  EXPECT_EQ(s.convex.final_e, sim::FinalConstraint::fixed);
+  EXPECT_EQ(s.convex.final_i, sim::FinalConstraint::fixed);
+  EXPECT_EQ(s.convex.final_dl, sim::FinalConstraint::window);
+  EXPECT_EQ(s.convex.final_dl_tolerance, 1.0e-4);
+  EXPECT_TRUE(s.convex.avoid_eclipse_firing);
+  EXPECT_EQ(s.schedule.cycle_days(), 7);
+  EXPECT_EQ(s.thrusters.name, "A");
+  EXPECT_EQ(s.thrusters.thrusters.size(), 4u);
+  EXPECT_EQ(s.errors.thrust_magnitude_sigma, 0.0167);
+  EXPECT_NEAR(s.errors.thrust_direction_sigma, 0.5 * deg, 1e-15);
+  EXPECT_EQ(s.errors.srp_scale_bound, 0.15);
+  EXPECT_TRUE(s.initial_elements_mean);
+  EXPECT_EQ(s.orbit_determination.model, sim::OrbitDeterminationModel::covariance);
+  const sim::GeoScenario r = parse_geo_scenario(convex_example("geo-rhc-ref.toml"), "r.toml");
+  EXPECT_EQ(r.convex.mode, sim::ConvexMode::receding);
+  EXPECT_EQ(r.convex.horizon, 86400.0);
+  EXPECT_EQ(r.convex.replan_interval, 21600.0);
+  EXPECT_EQ(r.convex.final_dl, sim::FinalConstraint::fixed);
+  EXPECT_EQ(r.convex.e_tolerance, 0.05e-3);
+}
+
+TEST(GeoScenario, ConvexKeysAreChecked) {
+  expect_input_error(convex_edited("mode = \"cycle\"", "mode = \"weekly\""), "strategy.convex.mode",
+                     "mode = \"weekly\"", "unknown mode");
+  expect_input_error(convex_edited("final_dl_tolerance_rad = 1.0e-4", "final_dl_tolerance_rad = 0.0"),
+                     "strategy.convex.final_dl", "final_dl = \"window\"", "positive tolerance");
+  expect_input_error(convex_edited("cer = 10", "cer = 10\ndn_min_rad_s = -1e-8"), "strategy.convex.dn_max_rad_s",
+                     "[strategy.convex]", "required key is missing");
+  expect_input_error(convex_edited("cer = 10", "cer = 10\ndn_min_rad_s = 1e-8\ndn_max_rad_s = -1e-8"),
+                     "strategy.convex.dn_max_rad_s", "dn_max_rad_s", "must be above");
+  expect_input_error(convex_edited("thrust_magnitude_sigma = 0.0167", "thrust_magnitude_sigma = -1"),
+                     "errors.thrust_magnitude_sigma", "thrust_magnitude_sigma = -1", "outside");
+  expect_input_error(convex_edited("step_s = 1080.0   ", "stepsize_s = 1080.0"), "strategy.convex.stepsize_s",
+                     "stepsize_s", "unknown key");
+  // mean initial elements need the convex planner's o2m map
+  expect_input_error(edited("[initial_state]", "[initial_state]\nelements = \"mean\""), "initial_state.elements",
+                     "planner = \"conventional\"", "convex planner");
+}
+
+}  // namespace
+}  // namespace sk::io
