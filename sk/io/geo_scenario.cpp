@@ -387,9 +387,6 @@ sim::GeoScenario parse_geo_scenario(std::string_view text, const std::string& so
       c.finish();
     }
     t.finish();
-    if (s.initial_elements_mean && s.planner != "convex")
-      throw InputError(source_name, t.line("planner"), "initial_state.elements",
-                       "mean initial elements need the convex planner (its osculating-to-mean map)");
     if (s.thrusters.name != "REF" && (s.planner == "conventional" || s.convex.mode == sim::ConvexMode::split))
       throw InputError(source_name, t.line("planner"), "strategy.planner",
                        "the conventional planner (and the convex planner in split mode) needs the REF "

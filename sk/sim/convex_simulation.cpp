@@ -178,13 +178,8 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
   planning.environment.a_geo = std::cbrt(constants::gm_earth / (era_rate * era_rate));
 
   OrbitDetermination od(scenario.orbit_determination, out.seed);
-  Vec6d start_state = initial_state(scenario, frame);
-  if (scenario.initial_elements_mean) {
-    Vec6d x = orbit::to_vector(scenario.initial_elements);
-    if (scenario.initial_e_on_spp_circle) x.segment<2>(1) = planning.spp_point(scenario.epoch);
-    x += tables.osculating_to_mean(scenario.epoch);
-    start_state = frame.state_from_elements(scenario.epoch, orbit::synchronous_from_vector(x));
-  }
+  const Vec6d start_state = initial_state(scenario, frame, &tables,
+                                          frame.right_ascension(scenario.epoch, nominal.ephemeris->sun(scenario.epoch)));
   TruthRun truth(scenario, options, frame, truth_dynamics, out, start_state);
 
   if (c.mode == ConvexMode::split) {

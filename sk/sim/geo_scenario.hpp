@@ -108,7 +108,7 @@ struct GeoScenario {
   InitialElementFrame initial_frame = InitialElementFrame::cirs;
   // The initial elements are mean elements (osculating = given + x^o2m at the epoch); with
   // initial_e_on_spp_circle their e is replaced by the SPP point of the epoch (strategy.spp_radius
-  // towards the Sun), the start the seed-002 runs intend (Table 4.3 note). Convex planner only.
+  // towards the Sun), the start the seed-002 runs intend (Table 4.3 note).
   bool initial_elements_mean = false;
   bool initial_e_on_spp_circle = false;
   SpacecraftParameters spacecraft;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "sk/core/constants.hpp"
@@ -149,7 +150,14 @@ SimulationResults run_simulation(const GeoScenario& scenario, const RunOptions& 
       geo::j22_longitude_acceleration(scenario.slot.longitude) >= 0.0 ? 1.0 : -1.0;
 
   detail::OrbitDetermination od(scenario.orbit_determination, out.seed);
-  detail::TruthRun truth(scenario, options, frame, truth_dynamics, out, detail::initial_state(scenario, frame));
+  // Mean initial elements: x^o2m of the epoch from the slot-centre tables of the year (the
+  // luni-solar fits depend on the span), built only for this.
+  std::optional<geo::SlotCentreTables> tables;
+  if (scenario.initial_elements_mean)
+    tables.emplace(slot_centre_forces(dynamics, frame), scenario.epoch - day, out.end + day);
+  detail::TruthRun truth(scenario, options, frame, truth_dynamics, out,
+                         detail::initial_state(scenario, frame, tables ? &*tables : nullptr,
+                                               geometry.sun_right_ascension(scenario.epoch)));
 
   // AT1 of seed-002 Table 4.1: the luni-solar offsets at the slot centre, once per run.
   geo::LongPeriodOffsets offsets;

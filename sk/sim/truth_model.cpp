@@ -42,7 +42,18 @@ double srp_scale_factor(const ErrorSettings& errors, std::uint64_t seed) {
   return 1.0 + std::uniform_real_distribution<double>(-errors.srp_scale_bound, errors.srp_scale_bound)(g);
 }
 
-Vec6d initial_state(const GeoScenario& s, const SlotFrame& frame) {
+Vec6d initial_state(const GeoScenario& s, const SlotFrame& frame, const geo::SlotCentreTables* tables,
+                    double sun_right_ascension) {
+  if (s.initial_elements_mean) {
+    if (tables == nullptr) throw Error("mean initial elements need the osculating-to-mean tables");
+    Vec6d x = orbit::to_vector(s.initial_elements);
+    if (s.initial_e_on_spp_circle) {
+      const double r = s.conventional.spp_radius;
+      x.segment<2>(1) = Eigen::Vector2d(r * std::cos(sun_right_ascension), r * std::sin(sun_right_ascension));
+    }
+    x += tables->osculating_to_mean(s.epoch);
+    return frame.state_from_elements(s.epoch, orbit::synchronous_from_vector(x));
+  }
   if (s.initial_frame == InitialElementFrame::cirs) return frame.state_from_elements(s.epoch, s.initial_elements);
   // EME2000 axes ≈ GCRF (the 17 mas frame bias is far below these elements' precision).
   const auto c = orbit::synchronous_to_cartesian(s.initial_elements, s.slot.longitude,

@@ -9,6 +9,7 @@
 
 #include "sk/dynamics/dynamics.hpp"
 #include "sk/dynamics/earth_rotation.hpp"
+#include "sk/geo/slot_centre_tables.hpp"
 #include "sk/sim/geo_scenario.hpp"
 #include "sk/sim/slot_frame.hpp"
 
@@ -23,8 +24,12 @@ Dynamics make_dynamics(const GeoScenario& s, std::shared_ptr<const EarthRotation
 // errors.srp_scale_bound, from a stream of its own (seed + 2); 1 without the error.
 double srp_scale_factor(const ErrorSettings& errors, std::uint64_t seed);
 
-// The initial truth state (GCRF) from the scenario's synchronous elements.
-Vec6d initial_state(const GeoScenario& s, const SlotFrame& frame);
+// The initial truth state (GCRF) from the scenario's synchronous elements. Mean initial elements
+// (GeoScenario::initial_elements_mean) become osculating by adding x^o2m of the epoch from
+// `tables` (required then), with e put on the SPP circle towards `sun_right_ascension` when
+// initial_e_on_spp_circle is set.
+Vec6d initial_state(const GeoScenario& s, const SlotFrame& frame,
+                    const geo::SlotCentreTables* tables = nullptr, double sun_right_ascension = 0.0);
 
 // Orbit determination: the true state, plus (covariance model) an RTN error drawn from N(0, C).
 class OrbitDetermination {

@@ -9,6 +9,9 @@
 // starting at Δn = 0 drifts 0.09° before the first EW burn on day 4.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 
 #include "sk/core/constants.hpp"
@@ -46,8 +49,16 @@ TEST(GeoDvBands, EastWestLongitudeDriftCostFollowsTheTesseralAcceleration) {
                 r.metrics.max_abs_longitude_offset / constants::deg);
     EXPECT_GE(r.metrics.dv_ew, c.lo) << c.lon_deg;
     EXPECT_LE(r.metrics.dv_ew, c.hi) << c.lon_deg;
-    // Box containment is asserted for the default scenario (geo_table_4_5_conv_slow). Here it is
-    // only printed: at 120°E this SRP-free variant reaches 0.123° (open item in docs/notes/geo.md).
+    // The box is held once control starts. Before the first EW burn (day 4 of the Fig. 4.3
+    // schedule) the state drifts freely: at 120°E, where |λ̈| is largest, the start (Table 4.3's
+    // Δn, which suits 19.2°E) drifts 0.123° west in those 4 days. Asserted from day 7 on
+    // (hourly timeline).
+    double after_first_cycle = 0.0;
+    for (const auto& t : r.timeline)
+      if (t.epoch - s.epoch >= 7.0 * 86400.0)
+        after_first_cycle = std::max(after_first_cycle, std::abs(t.longitude_offset));
+    std::printf("  max |lon dev| from day 7: %.4f deg\n", after_first_cycle / constants::deg);
+    EXPECT_LT(after_first_cycle, s.slot.longitude_half_width) << c.lon_deg;
   }
 }
 

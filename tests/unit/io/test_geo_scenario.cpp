@@ -212,9 +212,9 @@ TEST(GeoScenario, ConvexKeysAreChecked) {
                      "errors.thrust_magnitude_sigma", "thrust_magnitude_sigma = -1", "outside");
   expect_input_error(convex_edited("step_s = 1080.0   ", "stepsize_s = 1080.0"), "strategy.convex.stepsize_s",
                      "stepsize_s", "unknown key");
-  // mean initial elements need the convex planner's o2m map
-  expect_input_error(edited("[initial_state]", "[initial_state]\nelements = \"mean\""), "initial_state.elements",
-                     "planner = \"conventional\"", "convex planner");
+  // mean initial elements are CIRS elements
+  expect_input_error(edited("[initial_state]", "[initial_state]\nframe = \"EME2000\"\nelements = \"mean\""),
+                     "initial_state.elements", "elements = \"mean\"", "CIRS");
 }
 
 }  // namespace
