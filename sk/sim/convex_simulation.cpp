@@ -54,13 +54,18 @@ struct Planning {
     return Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
   }
 
+  std::vector<geo::ShadowPhase> shadow = tables.shadow_phases();  // in time order
+
+  // Is the interval [t, t + h] free of any penumbra or umbra at the slot centre (Table 4.8: no
+  // eclipse firings)? The contacts are exact to 1 µs (sk/geo/slot_centre_tables).
   bool illuminated(const Epoch& t, double h) const {
-    return tables.illumination(t) >= 1.0 && tables.illumination(t + 0.5 * h) >= 1.0 &&
-           tables.illumination(t + h) >= 1.0;
+    const auto it = std::lower_bound(shadow.begin(), shadow.end(), t,
+                                     [](const geo::ShadowPhase& p, const Epoch& x) { return p.end < x; });
+    return it == shadow.end() || it->begin >= t + h;
   }
 
-  // The problem of one plan: horizon [start, start + steps h], firing allowed by `allowed_day`.
-  geo::ConvexProblem problem(const Epoch& start, int steps, const Vec6d& x0) const {
+  // The problem of one plan over [start, start + steps h] at the current mass.
+  geo::ConvexProblem problem(const Epoch& start, int steps, const Vec6d& x0, double mass) const {
     const ConvexSettings& c = scenario.convex;
     geo::ConvexProblem p;
     p.start = start;
@@ -69,7 +74,7 @@ struct Planning {
     p.constraint_enforcement_ratio = c.cer;
     p.initial_elements = x0;
     p.thrusters = scenario.thrusters;
-    p.mass = scenario.spacecraft.mass;
+    p.mass = mass;
     p.mean_elements = c.mean_elements;
     p.osculating_to_mean = [this](const Epoch& t) { return tables.osculating_to_mean(t); };
     p.polygon_sides = c.polygon_sides;
@@ -202,7 +207,7 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
         const bool ns = activity == maneuver::DayActivity::north_south;
         const Epoch burn_day = scenario.epoch + static_cast<double>(d) * day;
         const Epoch target = burn_day + (ns ? scenario.conventional.ns_target_delay : scenario.conventional.ew_cycle_duration);
-        geo::ConvexProblem p = planning.problem(od_epoch, steps_for(target - od_epoch, c.step, c.cer), x0);
+        geo::ConvexProblem p = planning.problem(od_epoch, steps_for(target - od_epoch, c.step, c.cer), x0, truth.mass());
         p.path = {};
         p.final_window = {};
         p.final_targets = {};
@@ -253,7 +258,7 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
       const Epoch until = std::min(t + replan, out.end);
       const Vec6d x0 = orbit::to_vector(frame.elements(t, od.estimate(truth.state())));
       std::vector<maneuver::Burn> burns;
-      for (const auto& b : planning.plan(planning.problem(t, steps, x0), out))
+      for (const auto& b : planning.plan(planning.problem(t, steps, x0, truth.mass()), out))
         if (b.end() <= until + 1e-6) burns.push_back(b);  // later burns are re-planned
       truth.execute(burns, until);
       t = until;
