@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
@@ -119,11 +122,19 @@ struct Planning {
     return p;
   }
 
-  std::vector<maneuver::Burn> plan(const geo::ConvexProblem& p, SimulationResults& out) {
+  // A solved plan before it is accepted into the results.
+  struct PlannedBurns {
+    std::vector<maneuver::Burn> burns;
+    int dropped = 0;                    // below the minimum on-time
+    std::vector<std::string> warnings;  // constraints that needed slack
+  };
+
+  PlannedBurns plan(const geo::ConvexProblem& p) {
     const geo::ConvexSolution s = planner.solve(p, environment);
     if (s.status != optim::LpStatus::optimal)
       throw NumericalError("convex planner: the LP of the plan at " + p.start.to_iso() + " ended " +
                            optim::to_string(s.status));
+    PlannedBurns out;
     for (const auto& slack : s.slacks)
       out.warnings.push_back("plan " + p.start.to_iso() + ": " + slack.constraint + " at node " +
                              std::to_string(slack.node) + " needed slack " + std::to_string(slack.value));
@@ -131,10 +142,16 @@ struct Planning {
     profile.start = p.start;
     profile.step = p.step;
     profile.fraction = s.fraction;
-    maneuver::ManeuverPlan plan =
-        maneuver::burns_from_interval_thrust(profile, scenario.thrusters, p.mass);
-    out.metrics.firings_dropped += static_cast<int>(plan.dropped.size());
-    return plan.burns;
+    maneuver::ManeuverPlan plan = maneuver::burns_from_interval_thrust(profile, scenario.thrusters, p.mass);
+    out.dropped = static_cast<int>(plan.dropped.size());
+    out.burns = std::move(plan.burns);
+    return out;
+  }
+
+  static std::vector<maneuver::Burn> accept(PlannedBurns planned, SimulationResults& out) {
+    out.metrics.firings_dropped += planned.dropped;
+    for (auto& w : planned.warnings) out.warnings.push_back(std::move(w));
+    return std::move(planned.burns);
   }
 };
 
@@ -224,8 +241,8 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
                                  : (name == "E" || name == "W");
           return usable && t >= burn_day && t < burn_day + day - 1e-6;
         };
-        std::vector<maneuver::Burn> day_burns = planning.plan(p, out);
-        if (ns && day_burns.size() > 1) {
+        Planning::PlannedBurns day_plan = planning.plan(p);
+        if (ns && day_plan.burns.size() > 1) {
           // The burn day is longer than one orbit, so the orbit positions near its start come
           // again near its end, and the ℓ1 optimum may split the inclination impulse between the
           // two copies of the best direction to save the direction-mixing loss of the ZOH grid
@@ -233,7 +250,7 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
           // Re-plan with firing allowed only around the first instant of the day at which the
           // slot is at the right ascension of the split solution's total Δi (eqs. 4.2–4.3).
           Eigen::Vector2d di = Eigen::Vector2d::Zero();
-          for (const auto& burn : day_burns) {
+          for (const auto& burn : day_plan.burns) {
             const double alpha = frame.slot_right_ascension(burn.centre());
             di += burn.delta_v * Eigen::Vector2d(std::cos(alpha), std::sin(alpha));
           }
@@ -244,9 +261,9 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
           p.allowed = [day_allowed, best, h = p.step](int j, const Epoch& t) {
             return day_allowed(j, t) && std::abs(t + 0.5 * h - best) < 1.5 * h;
           };
-          day_burns = planning.plan(p, out);
+          day_plan = planning.plan(p);
         }
-        for (const auto& b : day_burns)
+        for (const auto& b : Planning::accept(std::move(day_plan), out))
           if (b.start < segment_end) burns.push_back(b);
       }
       std::sort(burns.begin(), burns.end(), [](const auto& a, const auto& b) { return a.start < b.start; });
@@ -258,8 +275,13 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
       const Epoch until = std::min(t + replan, out.end);
       const Vec6d x0 = orbit::to_vector(frame.elements(t, od.estimate(truth.state())));
       std::vector<maneuver::Burn> burns;
-      for (const auto& b : planning.plan(planning.problem(t, steps, x0, truth.mass()), out))
-        if (b.end() <= until + 1e-6) burns.push_back(b);  // later burns are re-planned
+      for (const auto& b : Planning::accept(planning.plan(planning.problem(t, steps, x0, truth.mass())), out)) {
+        if (b.end() <= until + 1e-6) {
+          burns.push_back(b);
+        } else if (c.mode == ConvexMode::cycle && b.start < until) {
+          out.warnings.push_back("burn at " + b.start.to_iso() + " runs past the end of its cycle and was not executed");
+        }  // receding horizon: later burns are re-planned
+      }
       truth.execute(burns, until);
       t = until;
     }
