@@ -1,5 +1,6 @@
 #include "sk/geo/convex_planner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>

@@ -282,7 +282,8 @@ sim::ConvexSettings parse_convex(StrictTable& t) {
   need(c.final_dl, c.final_dl_tolerance, "final_dl");
   c.avoid_eclipse_firing = t.boolean("avoid_eclipse_firing", true);
   c.first_day_weight = t.bounded("first_day_weight", 1.0, 0.0, 1.0, true);
-  c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 8, 1024));
+  // At least 32 sides: the inscribed polygon then loses at most 0.48 % of a window radius.
+  c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 32, 1024));
   c.window_weight = t.bounded("window_weight", 0.1, 0.0, 1e9, true);
   c.target_weight = t.bounded("target_weight", 1e3, 0.0, 1e9, true);
   c.horizon = t.bounded("horizon_days", 1.0, 0.0, 400.0, true) * 86400.0;
