@@ -32,6 +32,13 @@ DayActivity OperationsSchedule::activity(long day_index) const {
   return days[static_cast<std::size_t>(k)];
 }
 
+std::vector<long> OperationsSchedule::run_days_with(DayActivity a, long run_days) const {
+  std::vector<long> out;
+  for (long d = 0; d < run_days; ++d)
+    if (activity(d) == a) out.push_back(d);
+  return out;
+}
+
 std::vector<int> OperationsSchedule::days_with(DayActivity a) const {
   std::vector<int> out;
   for (std::size_t k = 0; k < days.size(); ++k) {

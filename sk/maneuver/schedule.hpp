@@ -23,6 +23,8 @@ struct OperationsSchedule {
   DayActivity activity(long day_index) const;
   // 0-based day indices within one cycle that carry the activity.
   std::vector<int> days_with(DayActivity activity) const;
+  // 0-based day indices from the start of a run of `run_days` days that carry the activity.
+  std::vector<long> run_days_with(DayActivity activity, long run_days) const;
 };
 
 // seed-002 Fig. 4.3.

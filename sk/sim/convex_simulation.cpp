@@ -167,12 +167,7 @@ int steps_for(double span, double h, int cer) {
 SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const ConvexSettings& c = scenario.convex;
-  SimulationResults out;
-  out.scenario_name = scenario.name;
-  out.scenario_source = scenario.source;
-  out.start = scenario.epoch;
-  out.end = scenario.epoch + scenario.duration;
-  out.seed = options.seed.value_or(scenario.seed);
+  SimulationResults out = new_results(scenario, options);
 
   const double cycle = static_cast<double>(scenario.schedule.cycle_days()) * day;
   const double horizon = c.mode == ConvexMode::receding ? c.horizon : (c.mode == ConvexMode::split ? 9.0 * day : cycle);
@@ -209,9 +204,8 @@ SimulationResults run_convex_simulation(const GeoScenario& scenario, const RunOp
     // of the NS day (+ ns_target_delay − 1 day); EW: mean ΔL = 0 and e on the SPP circle
     // ew_cycle_duration after the EW day starts; each fires only on its day.
     const long total_days = static_cast<long>(std::ceil(scenario.duration / day - 1e-9));
-    std::vector<long> od_days;
-    for (long d = 0; d < total_days; ++d)
-      if (scenario.schedule.activity(d) == maneuver::DayActivity::orbit_determination) od_days.push_back(d);
+    std::vector<long> od_days =
+        scenario.schedule.run_days_with(maneuver::DayActivity::orbit_determination, total_days);
     od_days.push_back(total_days);
     for (std::size_t k = 0; k + 1 < od_days.size(); ++k) {
       const Epoch od_epoch = scenario.epoch + static_cast<double>(od_days[k]) * day;

@@ -119,12 +119,7 @@ SimulationResults run_simulation(const GeoScenario& scenario, const RunOptions& 
   check_scenario(scenario);
   if (scenario.planner == "convex") return detail::run_convex_simulation(scenario, options);
 
-  SimulationResults out;
-  out.scenario_name = scenario.name;
-  out.scenario_source = scenario.source;
-  out.start = scenario.epoch;
-  out.end = scenario.epoch + scenario.duration;
-  out.seed = options.seed.value_or(scenario.seed);
+  SimulationResults out = detail::new_results(scenario, options);
 
   // The farthest target of a plan after its burn day; predictions reach past the run's end by this
   // plus one schedule cycle at most.
@@ -171,9 +166,8 @@ SimulationResults run_simulation(const GeoScenario& scenario, const RunOptions& 
 
   // Day indices of orbit-determination days: plans are made there and cover the burn days up to
   // the next orbit-determination day; the truth is propagated from one OD day to the next.
-  std::vector<long> od_days;
-  for (long d = 0; d < total_days; ++d)
-    if (scenario.schedule.activity(d) == maneuver::DayActivity::orbit_determination) od_days.push_back(d);
+  std::vector<long> od_days =
+      scenario.schedule.run_days_with(maneuver::DayActivity::orbit_determination, total_days);
   od_days.push_back(total_days);
 
   for (std::size_t k = 0; k + 1 < od_days.size(); ++k) {

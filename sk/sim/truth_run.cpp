@@ -106,6 +106,16 @@ void TruthRun::execute(std::vector<maneuver::Burn> burns, const Epoch& until) {
   if (options_.progress) options_.progress((now_ - scenario_.epoch) / scenario_.duration);
 }
 
+SimulationResults new_results(const GeoScenario& scenario, const RunOptions& options) {
+  SimulationResults out;
+  out.scenario_name = scenario.name;
+  out.scenario_source = scenario.source;
+  out.start = scenario.epoch;
+  out.end = scenario.epoch + scenario.duration;
+  out.seed = options.seed.value_or(scenario.seed);
+  return out;
+}
+
 void add_summary_warnings(const GeoScenario& scenario, SimulationResults& out) {
   if (scenario.spacecraft.propellant_mass > 0.0 && out.metrics.propellant_mass > scenario.spacecraft.propellant_mass)
     out.warnings.push_back("propellant used (" + std::to_string(out.metrics.propellant_mass) +

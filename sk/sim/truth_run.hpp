@@ -52,6 +52,10 @@ class TruthRun {
 }  // namespace sk::sim::detail
 
 namespace sk::sim::detail {
+// The results of a run before it starts: scenario name and source, span, seed (the option's seed
+// overrides the scenario's).
+SimulationResults new_results(const GeoScenario& scenario, const RunOptions& options);
+
 // Warnings every run ends with: propellant beyond the tank, burns dropped for the minimum on-time.
 void add_summary_warnings(const GeoScenario& scenario, SimulationResults& out);
 

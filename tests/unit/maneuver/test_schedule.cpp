@@ -14,6 +14,9 @@ TEST(Schedule, FortnightlyScheduleIsFigure43) {
   EXPECT_EQ(s.days_with(DayActivity::orbit_determination), (std::vector<int>{0, 2, 9}));
   EXPECT_EQ(s.days_with(DayActivity::north_south), (std::vector<int>{1}));
   EXPECT_EQ(s.days_with(DayActivity::east_west), (std::vector<int>{3, 10}));
+  // Over a run of 30 days the 14-day cycle repeats: EW on days 3, 10, 17, 24.
+  EXPECT_EQ(s.run_days_with(DayActivity::east_west, 30), (std::vector<long>{3, 10, 17, 24}));
+  EXPECT_EQ(s.run_days_with(DayActivity::orbit_determination, 15), (std::vector<long>{0, 2, 9, 14}));
   // repeats: day 15 of the run (index 14) is day 1 again; 364 days hold 26 NS days
   EXPECT_EQ(s.activity(14), DayActivity::orbit_determination);
   int ns_days = 0;
