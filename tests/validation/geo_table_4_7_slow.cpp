@@ -13,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -80,11 +79,9 @@ Outcome solve_case(const Case& c) {
   optim::LpSolverOptions options;
   options.method = optim::LpSolverOptions::Method::barrier;  // the year-long LP (docs/notes/optim.md)
   geo::ConvexPlanner planner(options);
-  const auto start = std::chrono::steady_clock::now();
   const geo::DiscreteLtvModel model(env, p.start, p.step, p.steps);
   Outcome out;
   out.solution = planner.solve(p, model);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto& s = out.solution;
 
   // Sun-pointing perigee: the mean eccentricity vector against the Sun's right ascension.
@@ -103,9 +100,9 @@ Outcome solve_case(const Case& c) {
   if (!c.layout.name.empty())
     std::printf("%s: total ΔV %.3f m/s\n", c.name, s.delta_v);
   std::printf("%s: %s, ΔV NS %.3f (thesis %.2f) EW %.3f (thesis %.2f) m/s, SPP alignment %.3f, LP %d vars %d rows "
-              "%ld nnz, %d iterations, %.1f s (model + LP)\n",
+              "%ld nnz, %d iterations (timing: bench_convex_planner)\n",
               c.name, optim::to_string(s.status), s.delta_v_ns, c.dv_ns, s.delta_v_ew, c.dv_ew, out.sun_alignment,
-              s.lp_variables, s.lp_rows, s.lp_nonzeros, s.lp_iterations, seconds);
+              s.lp_variables, s.lp_rows, s.lp_nonzeros, s.lp_iterations);
   for (const auto& slack : s.slacks) std::printf("  slack %s node %d: %.3g\n", slack.constraint.c_str(), slack.node, slack.value);
   return out;
 }

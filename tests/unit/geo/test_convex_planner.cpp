@@ -8,9 +8,9 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
-#include "sk/geo/conventional_planner.hpp"
 #include "sk/geo/convex_planner.hpp"
 #include "sk/maneuver/thruster_layout.hpp"
+#include "slot_centre_environment.hpp"
 
 namespace {
 
@@ -18,18 +18,13 @@ using sk::Epoch;
 using sk::Vec3d;
 using sk::Vec6d;
 
-const double n_geo = sk::constants::earth_sidereal_rate;
-const double a_geo = sk::geo::geostationary_radius();
+using sk::geo::test::a_geo;
+using sk::geo::test::n_geo;
+using sk::geo::test::t0;
 const double v_geo = n_geo * a_geo;
-const Epoch t0 = Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0);
 
 sk::geo::SlotCentreEnvironment unperturbed(double alpha0 = 0.3) {
-  sk::geo::SlotCentreEnvironment env;
-  env.slot_right_ascension = [=](const Epoch& t) { return alpha0 + n_geo * (t - t0); };
-  env.perturbing_acceleration_rtn = [](const Epoch&) { return Vec3d::Zero(); };
-  env.n_geo = n_geo;
-  env.a_geo = a_geo;
-  return env;
+  return sk::geo::test::constant_acceleration(Vec3d::Zero(), alpha0);
 }
 
 sk::geo::ConvexProblem one_day_problem() {

@@ -6,8 +6,8 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
-#include "sk/geo/conventional_planner.hpp"
 #include "sk/geo/ltv_model.hpp"
+#include "slot_centre_environment.hpp"
 
 namespace {
 
@@ -15,18 +15,9 @@ using sk::Epoch;
 using sk::Vec3d;
 using sk::Vec6d;
 
-const double n_geo = sk::constants::earth_sidereal_rate;
-const double a_geo = sk::geo::geostationary_radius();
-
-sk::geo::SlotCentreEnvironment constant_acceleration(const Vec3d& u, double alpha0) {
-  sk::geo::SlotCentreEnvironment env;
-  const Epoch t0 = Epoch::from_calendar(2010, 3, 1, 10, 0, 0.0);
-  env.slot_right_ascension = [=](const Epoch& t) { return alpha0 + n_geo * (t - t0); };
-  env.perturbing_acceleration_rtn = [=](const Epoch&) { return u; };
-  env.n_geo = n_geo;
-  env.a_geo = a_geo;
-  return env;
-}
+using sk::geo::test::a_geo;
+using sk::geo::test::constant_acceleration;
+using sk::geo::test::n_geo;
 
 // Closed form of the continuous model from x(0) = 0 with constant RTN u and α = α0 + n t
 // (integrating eq. 2.11 row by row).

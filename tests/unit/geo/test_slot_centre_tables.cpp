@@ -14,6 +14,7 @@
 #include "sk/env/shadow.hpp"
 #include "sk/geo/conventional_planner.hpp"
 #include "sk/geo/slot_centre_tables.hpp"
+#include "../secant_root.hpp"
 
 namespace sk::geo {
 namespace {
@@ -93,15 +94,7 @@ struct FixedSunGeometry {
       const EclipseSwitching w = eclipse_switching_functions(slot_centre(s), sun());
       return umbra ? w.umbra : w.penumbra;
     };
-    double a = guess - 5.0, b = guess + 5.0, fa = g(a), fb = g(b);
-    for (int i = 0; i < 60 && std::abs(b - a) > 1e-9; ++i) {
-      const double c = b - fb * (b - a) / (fb - fa);
-      a = b;
-      fa = fb;
-      b = c;
-      fb = g(b);
-    }
-    return b;
+    return sk::test::secant_root(g, guess - 5.0, guess + 5.0);
   }
 };
 

@@ -16,8 +16,8 @@ namespace {
 
 using constants::deg;
 
-std::string example_text() {
-  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/geo-default.toml", std::ios::binary);
+std::string example_text(const std::string& name = "geo-default.toml") {
+  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/" + name, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -57,8 +57,9 @@ TEST(GeoScenario, DefaultCarriesTheSeed002Values) {
 }
 
 // Replaces the first occurrence of `from` in the default text.
-std::string edited(const std::string& from, const std::string& to) {
-  std::string t(default_geo_scenario_text());
+// `base` with the first `from` replaced by `to` (the embedded default when no base is given).
+std::string edited(const std::string& from, const std::string& to,
+                   std::string t = std::string(default_geo_scenario_text())) {
   const auto pos = t.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   return t.replace(pos, from.size(), to);
@@ -148,29 +149,13 @@ TEST(GeoScenario, ReadsACustomCovariance) {
   expect_input_error(bad, "orbit_determination.covariance_rtn", "covariance_rtn", "positive definite");
 }
 
-}  // namespace
-}  // namespace sk::io
-
-namespace sk::io {
-namespace {
-
-std::string convex_example(const char* name) {
-  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/" + name, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string convex_edited(const std::string& from, const std::string& to) {
-  std::string t = convex_example("geo-convex-a.toml");
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return t.replace(pos, from.size(), to);
+  return edited(from, to, example_text("geo-convex-a.toml"));
 }
 
 // examples/geo-convex-a.toml carries seed-002 Table 4.9 (SSA) and Table 4.8.
 TEST(GeoScenario, ConvexExampleCarriesTables4_8And4_9) {
-  const sim::GeoScenario s = parse_geo_scenario(convex_example("geo-convex-a.toml"), "a.toml");
+  const sim::GeoScenario s = parse_geo_scenario(example_text("geo-convex-a.toml"), "a.toml");
   EXPECT_EQ(s.planner, "convex");
   EXPECT_EQ(s.convex.mode, sim::ConvexMode::cycle);
   EXPECT_EQ(s.convex.step, 1080.0);
@@ -191,7 +176,7 @@ TEST(GeoScenario, ConvexExampleCarriesTables4_8And4_9) {
   EXPECT_EQ(s.errors.srp_scale_bound, 0.15);
   EXPECT_TRUE(s.initial_elements_mean);
   EXPECT_EQ(s.orbit_determination.model, sim::OrbitDeterminationModel::covariance);
-  const sim::GeoScenario r = parse_geo_scenario(convex_example("geo-rhc-ref.toml"), "r.toml");
+  const sim::GeoScenario r = parse_geo_scenario(example_text("geo-rhc-ref.toml"), "r.toml");
   EXPECT_EQ(r.convex.mode, sim::ConvexMode::receding);
   EXPECT_EQ(r.convex.horizon, 86400.0);
   EXPECT_EQ(r.convex.replan_interval, 21600.0);

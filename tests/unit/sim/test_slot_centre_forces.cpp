@@ -18,6 +18,7 @@
 #include "sk/geo/conventional_planner.hpp"
 #include "sk/geo/slot_centre_tables.hpp"
 #include "sk/sim/slot_centre_forces.hpp"
+#include "../secant_root.hpp"
 
 namespace sk::sim {
 namespace {
@@ -143,15 +144,7 @@ TEST(SlotCentreForces, TablesReproduceTheCallbacksAndTheEclipseContacts) {
                                                              s.dynamics.ephemeris->sun(t));
       return umbra ? w.umbra : w.penumbra;
     };
-    double a = -5.0, b = 5.0, fa = g(a), fb = g(b);
-    for (int i = 0; i < 60 && std::abs(b - a) > 1e-9; ++i) {
-      const double c = b - fb * (b - a) / (fb - fa);
-      a = b;
-      fa = fb;
-      b = c;
-      fb = g(b);
-    }
-    return b;  // seconds from guess
+    return sk::test::secant_root(g, -5.0, 5.0);  // seconds from guess
   };
   int umbrae = 0;
   double worst_nu = 0.0;
