@@ -33,6 +33,7 @@
 #include "sk/core/frames.hpp"
 #include "sk/core/input_file.hpp"
 #include "sk/io/cdm.hpp"
+#include "sk/io/catalogue.hpp"
 #include "sk/io/cdm_screening.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/io/omm.hpp"
@@ -59,12 +60,7 @@ struct ScreenArgs {
   std::string output;
 };
 
-struct Loaded {
-  ScreeningObject object;
-  std::optional<TleElements> elements;         // element sets: the default covariance
-  std::vector<io::EpochCovariance> covariances;  // ephemerides
-  std::string source;
-};
+using Loaded = conjunction::CatalogueObject;
 
 double parse_real(const std::string& text, const std::string& option, double lo, double hi, const std::string& what) {
   double v = 0.0;
@@ -144,94 +140,6 @@ conjunction::ScreeningVolume parse_volume(const std::string& text, const std::st
   return v;
 }
 
-enum class FileKind { tle, omm, oem };
-
-FileKind kind_of(const std::string& path, const std::string& text) {
-  const std::size_t p = text.find_first_not_of(" \t\r\n");
-  if (p == std::string::npos) throw InputError(path + ": the file is empty");
-  if (text.compare(p, 14, "CCSDS_OEM_VERS") == 0) return FileKind::oem;
-  if (text.compare(p, 14, "CCSDS_OMM_VERS") == 0 || text[p] == '<') return FileKind::omm;
-  return FileKind::tle;
-}
-
-struct Context {
-  Epoch start, end;
-  bool span_known = false;
-  std::shared_ptr<const conjunction::TemeToGcrf> rotation;
-};
-
-std::vector<Loaded> load_ephemeris(const std::string& path, const Context& ctx) {
-  const io::Oem oem = io::read_oem(path);
-  std::vector<Loaded> out;
-  for (std::size_t k = 0; k < oem.segments.size(); ++k) {
-    const io::OemSegment& seg = oem.segments[k];
-    const Frame frame = parse_frame(seg.metadata.ref_frame);
-    std::vector<conjunction::EphemerisSample> samples;
-    samples.reserve(seg.states.size());
-    for (const io::OemStateLine& s : seg.states) {
-      conjunction::EphemerisSample e;
-      e.epoch = s.epoch;
-      e.state = frame == Frame::GCRF ? s.state : transform_state(s.state, frame, Frame::GCRF, s.epoch);
-      if (s.acceleration && frame == Frame::GCRF) {
-        e.has_acceleration = true;
-        e.acceleration = *s.acceleration;
-      }
-      samples.push_back(e);
-    }
-    Loaded l;
-    l.source = path;
-    l.object.name = seg.metadata.object_name;
-    l.object.id = seg.metadata.object_id;
-    try {
-      l.object.trajectory = std::make_shared<conjunction::EphemerisTrajectory>(conjunction::ephemeris_from_samples(samples));
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: segment {} ({}): {}", path, k + 1, printable(seg.metadata.object_name, 80), e.what()));
-    }
-    for (const io::OemCovariance& c : seg.covariances)
-      l.covariances.push_back({c.epoch, c.ref_frame.empty() ? seg.metadata.ref_frame : c.ref_frame, c.covariance});
-    if (ctx.span_known && (l.object.trajectory->start() > ctx.start || l.object.trajectory->end() < ctx.end))
-      throw InputError(fmt::format("{}: segment {} ({}) covers {} to {}, not the whole screening span {} to {}", path,
-                                   k + 1, printable(seg.metadata.object_name, 80),
-                                   l.object.trajectory->start().to_iso(), l.object.trajectory->end().to_iso(),
-                                   ctx.start.to_iso(), ctx.end.to_iso()));
-    out.push_back(std::move(l));
-  }
-  return out;
-}
-
-std::vector<Loaded> load(const std::string& path, const Context& ctx) {
-  std::error_code ec;
-  std::string file = path;
-  if (fs::is_directory(path, ec)) {
-    file = (fs::path(path) / "ephemeris.oem").string();
-    if (!fs::is_regular_file(file, ec))
-      throw InputError(path + ": a directory without ephemeris.oem (not a results directory of stationkeep run)");
-  }
-  const std::string text = read_text_file(file, io::max_omm_bytes, "TLE, OMM or OEM");
-  const FileKind kind = kind_of(file, text);
-  if (kind == FileKind::oem) return load_ephemeris(file, ctx);
-  std::vector<TleElements> sets;
-  if (kind == FileKind::tle) {
-    sets = io::parse_tle_text(text, file);
-  } else {
-    for (const io::OmmMessage& m : io::parse_omm(text, file)) sets.push_back(m.elements);
-  }
-  if (sets.empty()) throw InputError(file + ": no element set in the file");
-  if (!ctx.span_known) return std::vector<Loaded>(sets.size(), Loaded{{}, sets.front(), {}, file});  // sizes only
-  std::vector<Loaded> out;
-  out.reserve(sets.size());
-  for (const TleElements& e : sets) {
-    Loaded l;
-    l.source = file;
-    l.elements = e;
-    l.object.name = e.name;
-    l.object.id = std::to_string(e.catalog_number);
-    l.object.trajectory = std::make_shared<conjunction::Sgp4Trajectory>(e, ctx.rotation, ctx.start, ctx.end);
-    out.push_back(std::move(l));
-  }
-  return out;
-}
-
 Loaded pick_primary(std::vector<Loaded> all, const std::string& wanted, const std::string& path) {
   if (wanted.empty()) {
     if (all.size() != 1)
@@ -243,17 +151,6 @@ Loaded pick_primary(std::vector<Loaded> all, const std::string& wanted, const st
     if (l.object.name == wanted || l.object.id == wanted) return std::move(l);
   throw InputError(fmt::format("option --primary-object '{}': no object of that name or number in {}",
                                printable(wanted, 80), printable(path, 200)));
-}
-
-io::ObjectCovariance covariance_of(const Loaded& l, const Epoch& tca, const Vec6d& state) {
-  if (l.elements) return io::default_tle_covariance(*l.elements, tca);
-  if (auto c = io::ephemeris_covariance(l.covariances, tca, state)) return *c;
-  // An ephemeris without covariance: the default model of the MEO/GEO regime is no better founded;
-  // say so and write zeros (a CDM reader then sees an object without uncertainty).
-  io::ObjectCovariance none;
-  none.method = "DEFAULT";
-  none.comment = "none in the ephemeris; zero written";
-  return none;
 }
 
 std::string file_token(const std::string& s) {
@@ -280,33 +177,31 @@ int run_screen(const ScreenArgs& args) {
     throw InputError("option --format '" + printable(args.format, 40) + "': choose kvn or xml");
   io::ScreeningCdmOptions cdm_options;
   if (args.hbr_m) cdm_options.hard_body_radius_m = parse_real(*args.hbr_m, "--hbr", 1e-3, 1e4, "the hard-body radius in m");
-  Context ctx;
+  std::optional<io::CatalogueSpan> span;
   if (!args.span.empty()) {
-    std::tie(ctx.start, ctx.end) = parse_span(args.span);
-    ctx.span_known = true;
+    span.emplace();
+    std::tie(span->start, span->end) = parse_span(args.span);
   }
   io::ResultsDirectory out(args.output);
   out.prepare();  // an unwritable output fails before the computation
 
-  if (!ctx.span_known) {
+  if (!span) {
     // The primary's own span: only an ephemeris has one.
-    std::vector<Loaded> probe = load(args.primary, ctx);
+    std::vector<Loaded> probe = io::read_catalogue_file(args.primary, std::nullopt);
     const Loaded p = pick_primary(std::move(probe), args.primary_object, args.primary);
     if (p.elements)
       throw InputError("option --span: required when the primary is an element set (TLE or OMM) rather than an ephemeris");
-    ctx.start = p.object.trajectory->start();
-    ctx.end = p.object.trajectory->end();
-    ctx.span_known = true;
+    span = io::CatalogueSpan{p.object.trajectory->start(), p.object.trajectory->end(), nullptr};
   }
-  ctx.rotation = std::make_shared<const conjunction::TemeToGcrf>(ctx.start, ctx.end);
-  options.start = ctx.start;
-  options.end = ctx.end;
+  span->rotation = std::make_shared<const conjunction::TemeToGcrf>(span->start, span->end);
+  options.start = span->start;
+  options.end = span->end;
   conjunction::check_screening_options(options);
 
-  const Loaded primary = pick_primary(load(args.primary, ctx), args.primary_object, args.primary);
+  const Loaded primary = pick_primary(io::read_catalogue_file(args.primary, span), args.primary_object, args.primary);
   std::vector<Loaded> catalogue;
   for (const std::string& path : args.catalogue)
-    for (Loaded& l : load(path, ctx))
+    for (Loaded& l : io::read_catalogue_file(path, span))
       if (!(l.object.name == primary.object.name && l.object.id == primary.object.id)) catalogue.push_back(std::move(l));
   std::vector<ScreeningObject> objects;
   objects.reserve(catalogue.size());
@@ -321,8 +216,8 @@ int run_screen(const ScreenArgs& args) {
   for (std::size_t k = 0; k < result.events.size(); ++k) {
     const conjunction::CloseApproach& e = result.events[k];
     const Loaded& s = catalogue[e.secondary];
-    const conjunction::Cdm cdm = io::screening_cdm(e, primary.object, s.object, covariance_of(primary, e.tca, e.primary_state),
-                                                   covariance_of(s, e.tca, e.secondary_state), options, cdm_options);
+    const conjunction::Cdm cdm = io::screening_cdm(e, primary.object, s.object, primary.covariance(e.tca, e.primary_state),
+                                                   s.covariance(e.tca, e.secondary_state), options, cdm_options);
     const std::string name = fmt::format("cdm-{:04d}-{}.{}", k + 1, file_token(s.object.id), args.format);
     out.write_file(name, args.format == "xml" ? io::write_cdm_xml(cdm) : io::write_cdm_kvn(cdm));
     const std::string tca = e.tca.to_iso(TimeScale::UTC, 6);
@@ -339,7 +234,7 @@ int run_screen(const ScreenArgs& args) {
   const conjunction::ScreeningStatistics& st = result.statistics;
   nlohmann::json summary = {
       {"primary", {{"name", printable(primary.object.name, 200)}, {"id", printable(primary.object.id, 200)}}},
-      {"span", {{"start", ctx.start.to_iso(TimeScale::UTC, 3)}, {"end", ctx.end.to_iso(TimeScale::UTC, 3)}}},
+      {"span", {{"start", span->start.to_iso(TimeScale::UTC, 3)}, {"end", span->end.to_iso(TimeScale::UTC, 3)}}},
       {"volume", {{"shape", args.volume_shape}, {"radial_m", options.volume.radial_m},
                   {"in_track_m", options.volume.in_track_m}, {"cross_track_m", options.volume.cross_track_m}}},
       {"filters", {{"objects", st.objects}, {"passed_apogee_perigee", st.passed_apogee_perigee},

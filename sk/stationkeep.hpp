@@ -135,6 +135,7 @@
 #include "sk/cam/truth.hpp"
 
 // conjunction
+#include "sk/conjunction/catalogue.hpp"
 #include "sk/conjunction/assess.hpp"
 #include "sk/conjunction/cdm.hpp"
 #include "sk/conjunction/encounter.hpp"
@@ -156,6 +157,7 @@
 
 // io
 #include "sk/io/atomic_file.hpp"
+#include "sk/io/catalogue.hpp"
 #include "sk/io/cdm.hpp"
 #include "sk/io/collocation_design.hpp"
 #include "sk/io/cdm_screening.hpp"

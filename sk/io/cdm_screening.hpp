@@ -1,25 +1,17 @@
 // Screening output: a CCSDS 508.0-B-1 Conjunction Data Message for each close approach found by
 // sk/conjunction/screening (both objects' GCRF states at TCA, their 6×6 RTN covariances, the
 // relative state in the primary's RTN frame, the screening period and volume), written by the
-// project's KVN and XML writers (sk/io/cdm.hpp) and read back by its reader unchanged; and the
-// covariance of an object that has none of its own.
+// project's KVN and XML writers (sk/io/cdm.hpp) and read back by its reader unchanged.
 //
-// Default covariance of an element set (no covariance in a TLE or a GP OMM): diagonal in RTN, an
-// epoch uncertainty by regime and an in-track growth linear in |t − element epoch|:
-//   perigee below 2,000 km: σ_R = 100 m, σ_T = 500 m + 1,000 m/day·|Δt|, σ_N = 200 m;
-//   otherwise (MEO, GEO):   σ_R = 1,000 m, σ_T = 5,000 m + 1,000 m/day·|Δt|, σ_N = 1,000 m;
-//   velocity σ along each axis = the position σ of the same axis times the mean motion.
-// These values are this project's choice, of the order of the TLE errors that Flohrer, Krag and
-// Klinkrad 2008 ("Assessment and categorization of TLE orbit errors for the US SSN catalogue",
-// AMOS) report for LEO (a few hundred metres at epoch, most in-track, growing by about a kilometre
-// a day); they are not Flohrer's look-up tables, and a CDM built on them says so
-// (COVARIANCE_METHOD = DEFAULT and a comment). docs/models.md records the model.
+// The objects' covariances (an element set's default model, an ephemeris's blocks) are
+// sk/conjunction/catalogue.hpp's.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sk/conjunction/catalogue.hpp"
 #include "sk/conjunction/cdm.hpp"
 #include "sk/conjunction/screening.hpp"
 #include "sk/core/epoch.hpp"
@@ -28,26 +20,10 @@
 
 namespace sk::io {
 
-struct ObjectCovariance {
-  Mat6d rtn = Mat6d::Zero();   // SI: m², m²/s, m²/s², in the object's own R, T, N axes at TCA
-  std::string method;          // CDM COVARIANCE_METHOD: CALCULATED or DEFAULT
-  std::string comment;         // where it came from, written as a COMMENT of the object
-};
-
-// The default model above for an element set at t.
-ObjectCovariance default_tle_covariance(const TleElements& elements, const Epoch& t);
-
-// A covariance from an ephemeris (an OEM's covariance blocks, SI, each in `frames[k]`: an inertial
-// frame name such as GCRF/EME2000, or RTN/RSW/RIC for the object's local frame): the block nearest
-// in time to t (no propagation of the covariance; the comment gives its epoch), rotated to the
-// object's RTN frame at t with its state there. nullopt when there is none.
-struct EpochCovariance {
-  Epoch epoch;
-  std::string frame;
-  Mat6d covariance = Mat6d::Zero();
-};
-std::optional<ObjectCovariance> ephemeris_covariance(const std::vector<EpochCovariance>& blocks, const Epoch& t,
-                                                     const Vec6d& state_gcrf);
+using conjunction::default_tle_covariance;
+using conjunction::ephemeris_covariance;
+using conjunction::EpochCovariance;
+using conjunction::ObjectCovariance;
 
 struct ScreeningCdmOptions {
   std::string originator = "stationkeep";
