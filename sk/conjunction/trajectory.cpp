@@ -51,6 +51,10 @@ Sgp4Trajectory::Sgp4Trajectory(const TleElements& elements, std::shared_ptr<cons
                                const Epoch& from, const Epoch& to)
     : sgp4_(elements), rotation_(std::move(rotation)), from_(from), to_(to) {
   if (!rotation_) throw Error("Sgp4Trajectory: no TEME to GCRF rotation");
+  // Deep-space resonant objects (GEO, Molniya): one resonance step per call instead of one per 12 h
+  // since the element epoch (bit-identical results; sk/propagate/sgp4.hpp).
+  const double minutes_from = (from - sgp4_.epoch()) / 60.0, minutes_to = (to - sgp4_.epoch()) / 60.0;
+  sgp4_.tabulate_resonance(std::min(minutes_from, 0.0) - 1440.0, std::max(minutes_to, 0.0) + 1440.0);
 }
 
 Vec6d Sgp4Trajectory::state(const Epoch& t) const {

@@ -495,6 +495,61 @@ Sgp4::Periodics Sgp4::luni_solar_periodics(double t, double ep, double inclp, do
   return {ep, inclp, nodep, argpp, mp};
 }
 
+void Sgp4::resonance_rates(double atime, double xli, double xni, double& xndt, double& xldot, double& xnddt) const {
+  constexpr double fasx2 = 0.13130908, fasx4 = 2.8843198, fasx6 = 0.37448087;
+  constexpr double g22 = 5.7686396, g32 = 0.95240898, g44 = 1.8014998, g52 = 1.0508330, g54 = 4.4108898;
+  const DeepSecular& d = ds_;
+  if (resonance_ != 2) {
+    xndt = d.del1 * std::sin(xli - fasx2) + d.del2 * std::sin(2.0 * (xli - fasx4)) +
+           d.del3 * std::sin(3.0 * (xli - fasx6));
+    xldot = xni + d.xfact;
+    xnddt = d.del1 * std::cos(xli - fasx2) + 2.0 * d.del2 * std::cos(2.0 * (xli - fasx4)) +
+            3.0 * d.del3 * std::cos(3.0 * (xli - fasx6));
+    xnddt *= xldot;
+  } else {
+    const double xomi = argpo_ + argpdot_ * atime;
+    const double x2omi = xomi + xomi;
+    const double x2li = xli + xli;
+    xndt = d.d2201 * std::sin(x2omi + xli - g22) + d.d2211 * std::sin(xli - g22) +
+           d.d3210 * std::sin(xomi + xli - g32) + d.d3222 * std::sin(-xomi + xli - g32) +
+           d.d4410 * std::sin(x2omi + x2li - g44) + d.d4422 * std::sin(x2li - g44) +
+           d.d5220 * std::sin(xomi + xli - g52) + d.d5232 * std::sin(-xomi + xli - g52) +
+           d.d5421 * std::sin(xomi + x2li - g54) + d.d5433 * std::sin(-xomi + x2li - g54);
+    xldot = xni + d.xfact;
+    xnddt = d.d2201 * std::cos(x2omi + xli - g22) + d.d2211 * std::cos(xli - g22) +
+            d.d3210 * std::cos(xomi + xli - g32) + d.d3222 * std::cos(-xomi + xli - g32) +
+            d.d5220 * std::cos(xomi + xli - g52) + d.d5232 * std::cos(-xomi + xli - g52) +
+            2.0 * (d.d4410 * std::cos(x2omi + x2li - g44) + d.d4422 * std::cos(x2li - g44) +
+                   d.d5421 * std::cos(xomi + x2li - g54) + d.d5433 * std::cos(-xomi + x2li - g54));
+    xnddt *= xldot;
+  }
+}
+
+void Sgp4::tabulate_resonance(double from_minutes, double to_minutes) {
+  if (!deep_space_ || resonance_ == 0) return;
+  constexpr double stepp = 720.0, step2 = 259200.0;
+  // Guard against absurd spans (a node is 24 bytes; 1e6 nodes span 1,370 years).
+  constexpr double max_nodes = 1e6;
+  for (int direction : {1, -1}) {
+    const double reach = direction > 0 ? to_minutes : -from_minutes;
+    std::vector<ResonanceNode>& nodes = direction > 0 ? ahead_ : behind_;
+    nodes.clear();
+    if (!(reach > 0.0)) continue;
+    const double n = std::min(std::floor(reach / stepp), max_nodes);
+    const double delt = direction * stepp;
+    double atime = 0.0, xli = ds_.xlamo, xni = no_unkozai_;
+    nodes.push_back({atime, xli, xni});
+    for (double k = 1; k <= n; ++k) {
+      double xndt = 0, xldot = 0, xnddt = 0;
+      resonance_rates(atime, xli, xni, xndt, xldot, xnddt);
+      xli += xldot * delt + xndt * step2;
+      xni += xndt * delt + xnddt * step2;
+      atime += delt;
+      nodes.push_back({atime, xli, xni});
+    }
+  }
+}
+
 Sgp4State Sgp4::at_minutes(double t) const noexcept {
   Sgp4State out;
   if (!std::isfinite(t)) {
@@ -535,9 +590,6 @@ Sgp4State Sgp4::at_minutes(double t) const noexcept {
     // dspace: luni-solar secular rates, then the resonance integration (Euler–Maclaurin, 720 min
     // steps from the epoch towards t).
     const DeepSecular& d = ds_;
-    constexpr double fasx2 = 0.13130908, fasx4 = 2.8843198, fasx6 = 0.37448087;
-    constexpr double g22 = 5.7686396, g32 = 0.95240898, g44 = 1.8014998, g52 = 1.0508330, g54 = 4.4108898;
-    constexpr double stepp = 720.0, stepn = -720.0, step2 = 259200.0;
     const double theta = std::fmod(gsto_ + t * rptim, twopi);
     em += d.dedt * t;
     inclm += d.didt * t;
@@ -545,34 +597,24 @@ Sgp4State Sgp4::at_minutes(double t) const noexcept {
     nodem += d.dnodt * t;
     mm += d.dmdt * t;
     if (resonance_ != 0) {
+      constexpr double stepp = 720.0, stepn = -720.0, step2 = 259200.0;
       double atime = 0.0, xni = no_unkozai_, xli = d.xlamo;
       const double delt = t > 0.0 ? stepp : stepn;
+      // A tabulated node on the way: the integration from the epoch reaches node k (at k·delt)
+      // exactly when |t| ≥ k·720.
+      const std::vector<ResonanceNode>& nodes = t > 0.0 ? ahead_ : behind_;
+      if (!nodes.empty()) {
+        const double k = std::floor(std::abs(t) / stepp);
+        std::size_t j = static_cast<std::size_t>(std::min(k, static_cast<double>(nodes.size() - 1)));
+        // The loop's own test, so that the division's rounding cannot skip a node it stops at.
+        while (j > 0 && std::abs(t - nodes[j - 1].atime) < stepp) --j;
+        atime = nodes[j].atime;
+        xli = nodes[j].xli;
+        xni = nodes[j].xni;
+      }
       double xndt = 0, xldot = 0, xnddt = 0, ft = 0;
       for (;;) {
-        if (resonance_ != 2) {
-          xndt = d.del1 * std::sin(xli - fasx2) + d.del2 * std::sin(2.0 * (xli - fasx4)) +
-                 d.del3 * std::sin(3.0 * (xli - fasx6));
-          xldot = xni + d.xfact;
-          xnddt = d.del1 * std::cos(xli - fasx2) + 2.0 * d.del2 * std::cos(2.0 * (xli - fasx4)) +
-                  3.0 * d.del3 * std::cos(3.0 * (xli - fasx6));
-          xnddt *= xldot;
-        } else {
-          const double xomi = argpo_ + argpdot_ * atime;
-          const double x2omi = xomi + xomi;
-          const double x2li = xli + xli;
-          xndt = d.d2201 * std::sin(x2omi + xli - g22) + d.d2211 * std::sin(xli - g22) +
-                 d.d3210 * std::sin(xomi + xli - g32) + d.d3222 * std::sin(-xomi + xli - g32) +
-                 d.d4410 * std::sin(x2omi + x2li - g44) + d.d4422 * std::sin(x2li - g44) +
-                 d.d5220 * std::sin(xomi + xli - g52) + d.d5232 * std::sin(-xomi + xli - g52) +
-                 d.d5421 * std::sin(xomi + x2li - g54) + d.d5433 * std::sin(-xomi + x2li - g54);
-          xldot = xni + d.xfact;
-          xnddt = d.d2201 * std::cos(x2omi + xli - g22) + d.d2211 * std::cos(xli - g22) +
-                  d.d3210 * std::cos(xomi + xli - g32) + d.d3222 * std::cos(-xomi + xli - g32) +
-                  d.d5220 * std::cos(xomi + xli - g52) + d.d5232 * std::cos(-xomi + xli - g52) +
-                  2.0 * (d.d4410 * std::cos(x2omi + x2li - g44) + d.d4422 * std::cos(x2li - g44) +
-                         d.d5421 * std::cos(xomi + x2li - g54) + d.d5433 * std::cos(-xomi + x2li - g54));
-          xnddt *= xldot;
-        }
+        resonance_rates(atime, xli, xni, xndt, xldot, xnddt);
         if (std::abs(t - atime) < stepp) {
           ft = t - atime;
           break;

@@ -10,6 +10,8 @@
 // the elements are defined in; Sgp4::state_gcrf converts with sk/core/frames.
 #pragma once
 
+#include <vector>
+
 #include <string_view>
 
 #include "sk/core/eop.hpp"
@@ -52,8 +54,17 @@ class Sgp4 {
   // The state `minutes` after the element epoch, in the reference code's units (km, km/s, TEME),
   // with its error code. Never throws; with an error other than `decayed` the state is zero.
   // Thread-safe: the resonance integration restarts from the epoch at each call (its steps are
-  // fixed at 720 min from the epoch, so the numbers are those of the reference code's cached form).
+  // fixed at 720 min from the epoch, so the numbers are those of the reference code's cached form),
+  // or from the latest node of tabulate_resonance() on its way to t.
   Sgp4State at_minutes(double minutes) const noexcept;
+
+  // The resonance integrator's nodes (every 720 min from the epoch) tabulated over
+  // [from_minutes, to_minutes], so that a call there takes at most one step instead of one per
+  // 12 h since the epoch (a GEO object 60 days from its epoch: 120 steps of 24 sines each). The
+  // nodes are the states the restarting integration passes through, so every result is bit for bit
+  // the same. Not thread-safe itself (call it before sharing the object); no effect without a
+  // resonance.
+  void tabulate_resonance(double from_minutes, double to_minutes);
 
   // [r; v] in TEME, SI, at t. Throws NumericalError naming the error code on any error, decay
   // included.
@@ -88,6 +99,12 @@ class Sgp4 {
     double e, i, node, argp, m;
   };
 
+  struct ResonanceNode {
+    double atime, xli, xni;
+  };
+  // The resonance derivatives at a node (dspace).
+  void resonance_rates(double atime, double xli, double xni, double& xndt, double& xldot, double& xnddt) const;
+
   Periodics luni_solar_periodics(double t, double e, double i, double node, double argp, double m) const;
   void initialise_deep_space(double epoch1950, double cosio, double sinio, double eccsq, double xpidot);
 
@@ -97,6 +114,7 @@ class Sgp4 {
   Gravity g_{};
   // Mean elements at epoch (rad, rad/min).
   double ecco_ = 0, inclo_ = 0, nodeo_ = 0, argpo_ = 0, mo_ = 0, no_kozai_ = 0, no_unkozai_ = 0, bstar_ = 0;
+  std::vector<ResonanceNode> ahead_, behind_;  // tabulate_resonance(): nodes k·720 and −k·720 min, k = 0, 1, …
   bool simple_ = false;  // isimp: perigee below 220 km, or deep space
   bool deep_space_ = false;
   int resonance_ = 0;

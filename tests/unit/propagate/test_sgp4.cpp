@@ -4,6 +4,8 @@
 // sgp4.propagation.sgp4), input checks, error reporting, and the TEME → GCRF conversion.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include <cmath>
 #include <limits>
 
@@ -65,6 +67,32 @@ TEST(Sgp4, ResonanceIntegrationIsIndependentOfCallOrder) {
   EXPECT_EQ(first.velocity_km_s, again.velocity_km_s);
   EXPECT_EQ(s.resonance(), 1);
   EXPECT_TRUE(s.deep_space());
+}
+
+TEST(Sgp4, TabulatedResonanceGivesTheSameBits) {
+  // The restarting integration is the truth here: with the nodes tabulated, every state — on both
+  // sides of the epoch, at and next to node epochs (k·720 min, where the division could round), and
+  // beyond the table — must be the same to the last bit. A 24 h resonance (28626, GEO) and a 12 h
+  // one (08195, Molniya, from SGP4-VER.TLE).
+  const sk::TleElements molniya =
+      sk::io::parse_tle("1 08195U 75081A   06176.33215444  .00000099  00000-0  11873-3 0   813",
+                        "2 08195  64.1586 279.0717 6877146 264.7651  20.2257  2.00491383225656");
+  for (const sk::TleElements& set : {set_28626, molniya}) {
+    const Sgp4 plain(set);
+    Sgp4 tabulated(set);
+    tabulated.tabulate_resonance(-20000.0, 60000.0);
+    ASSERT_NE(plain.resonance(), 0);
+    std::vector<double> times = {-25000.0, -19999.0, -1440.0, -720.0, -0.5, 0.0, 0.5, 719.9999999, 720.0, 1440.0,
+                                 1440.0000001, 43200.0, 59999.0, 60000.0, 75000.0};
+    for (double k = 1; k < 80; ++k) times.push_back(k * 720.0 * (1.0 - 1e-16));
+    for (double t = -20000.0; t < 61000.0; t += 977.31) times.push_back(t);
+    for (double t : times) {
+      const auto a = plain.at_minutes(t), b = tabulated.at_minutes(t);
+      ASSERT_EQ(a.error, b.error) << t;
+      EXPECT_EQ(a.position_km, b.position_km) << set.catalog_number << " t=" << t;
+      EXPECT_EQ(a.velocity_km_s, b.velocity_km_s) << set.catalog_number << " t=" << t;
+    }
+  }
 }
 
 TEST(Sgp4, RefusesNonFiniteOrOutOfDomainElements) {
