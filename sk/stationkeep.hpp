@@ -11,6 +11,7 @@
 //   internal: sk/sim/truth_run.hpp  (the closed loop's truth of one satellite)
 //   internal: sk/sim/orbit_determination.hpp  (the closed loop's OD error model)
 //   internal: sk/sim/planners.hpp  (how the closed loop sets up the planners of a scenario)
+//   internal: sk/sim/conjunction_pipeline.hpp  (the closed loop's screening and assessment of each plan)
 //   internal: sk/io/detail/toml_table.hpp  (the readers' strict TOML tables; not installed)
 //   internal: sk/io/cdm_detail.hpp  (the CDM keyword table shared by the KVN and XML readers)
 //   internal: sk/io/detail/scenario_table.hpp  (the scenario reader on a parsed table, for campaigns; not installed)

@@ -55,7 +55,7 @@ std::vector<conjunction::CatalogueObject> read_ephemeris(const std::string& path
     }
     for (const OemCovariance& c : seg.covariances)
       l.covariances.push_back({c.epoch, c.ref_frame.empty() ? seg.metadata.ref_frame : c.ref_frame, c.covariance});
-    if (span && (l.object.trajectory->start() > span->start || l.object.trajectory->end() < span->end))
+    if (span && span->require_coverage && (l.object.trajectory->start() > span->start || l.object.trajectory->end() < span->end))
       throw InputError(fmt::format("{}: segment {} ({}) covers {} to {}, not the whole screening span {} to {}", path,
                                    k + 1, printable(seg.metadata.object_name, 80),
                                    l.object.trajectory->start().to_iso(), l.object.trajectory->end().to_iso(),

@@ -19,10 +19,14 @@ namespace sk::io {
 struct CatalogueSpan {
   Epoch start, end;
   std::shared_ptr<const conjunction::TemeToGcrf> rotation;
+  // An ephemeris that does not cover the span is refused; false: kept, to be screened where it is
+  // defined (the run's pipeline, whose span is the whole year and more).
+  bool require_coverage = true;
 };
 
 // All objects of one file. With a span, each element set gets its SGP4 trajectory over it and an
-// ephemeris segment that does not cover it is refused (InputError naming the file, the segment and
+// ephemeris segment that does not cover it is refused (unless
+// require_coverage is false) (InputError naming the file, the segment and
 // both spans); without one, element sets come without a trajectory (for counting, or to find a
 // primary's own span) and ephemerides are not checked. Throws InputError for an empty, unreadable or
 // malformed file (the readers' messages name file and line) and for a file with no object.

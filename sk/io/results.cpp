@@ -1,6 +1,8 @@
 #include "sk/io/results.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +15,8 @@
 
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
+#include "sk/io/cdm.hpp"
+#include "sk/io/cdm_screening.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/io/results_directory.hpp"
 
@@ -54,6 +58,30 @@ Oem ephemeris_oem(const sim::RunResults& r) {
     oem.segments.push_back(std::move(seg));
   }
   return oem;
+}
+
+// The conjunction pipeline's figures of one satellite: assessments, distinct conjunctions (object and
+// TCA within an hour), those above the threshold, the largest Pc and the smallest truth miss.
+nlohmann::json conjunctions_json(const sim::SatelliteResults& s) {
+  int above = 0, distinct = 0;
+  double max_pc = 0.0, min_truth = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < s.conjunctions.size(); ++k) {
+    const sim::ConjunctionRecord& r = s.conjunctions[k];
+    above += r.above_threshold;
+    max_pc = std::max(max_pc, r.pc);
+    if (std::isfinite(r.truth_miss_distance)) min_truth = std::min(min_truth, r.truth_miss_distance);
+    bool seen = false;
+    for (std::size_t j = 0; j < k; ++j)
+      seen = seen || (s.conjunctions[j].object.id == r.object.id && s.conjunctions[j].object.name == r.object.name &&
+                      std::abs(s.conjunctions[j].approach.tca - r.approach.tca) < 3600.0);
+    distinct += !seen;
+  }
+  nlohmann::json j = {{"assessments", s.conjunctions.size()},
+                      {"conjunctions", distinct},
+                      {"assessments_above_threshold", above},
+                      {"max_pc", max_pc}};
+  j["min_truth_miss_m"] = std::isfinite(min_truth) ? nlohmann::json(min_truth) : nlohmann::json(nullptr);
+  return j;
 }
 
 nlohmann::json satellite_json(const sim::SatelliteResults& s) {
@@ -123,6 +151,7 @@ nlohmann::json satellite_json(const sim::SatelliteResults& s) {
     out["maneuvers_by_type"] = {{"sma_up", g.sma_up}, {"sma_down", g.sma_down}, {"out_of_plane", g.out_of_plane}};
   }
   // leo2 (issue #16) — end
+  if (!s.conjunctions.empty()) out["conjunctions"] = conjunctions_json(s);
   return out;
 }
 
@@ -145,6 +174,35 @@ std::string plans_csv(const sim::RunResults& r) {
     for (const auto& p : sat.plan_diagnostics)
       for (const auto& [key, value] : p.values)
         s += fmt::format("{},{},{},{:.10g}\n", csv_field(sat.name), p.epoch.to_iso(TimeScale::UTC, 3), csv_field(key), value);
+  return s;
+}
+
+// The conjunction pipeline: one row per assessment (a conjunction seen from several planning epochs
+// has one row each), with the CDM written for it.
+std::string conjunction_cdm_name(std::size_t index, const sim::ConjunctionRecord& r) {
+  std::string id;
+  for (char c : r.object.id) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return fmt::format("cdm-{:04d}-{}.kvn", index + 1, id.empty() ? "object" : id.substr(0, 40));
+}
+
+std::string conjunctions_csv(const sim::RunResults& r) {
+  std::string s =
+      "index,satellite,screened_utc,object_name,object_id,tca_utc,miss_distance_m,relative_speed_mps,miss_r_m,miss_t_m,"
+      "miss_n_m,mahalanobis_sq,method,pc,above_threshold,action,truth_tca_utc,truth_miss_m,object_source,cdm_file\n";
+  std::size_t k = 0;
+  for (const auto& sat : r.satellites)
+    for (const auto& c : sat.conjunctions) {
+      const auto& e = c.approach;
+      s += fmt::format("{},{},{},{},{},{},{:.3f},{:.4f},{:.3f},{:.3f},{:.3f},{:.6g},{},{:.6e},{},{},{},{},{},{}\n", k + 1,
+                       csv_field(sat.name), c.screened.to_iso(TimeScale::UTC, 3), csv_field(c.object.name),
+                       csv_field(c.object.id), e.tca.to_iso(TimeScale::UTC, 3), e.miss_distance_m, e.relative_speed_mps,
+                       e.miss_rtn_m.x(), e.miss_rtn_m.y(), e.miss_rtn_m.z(), c.mahalanobis_sq, c.method, c.pc,
+                       c.above_threshold ? 1 : 0, csv_field(c.action),
+                       std::isfinite(c.truth_miss_distance) ? c.truth_tca.to_iso(TimeScale::UTC, 3) : std::string(),
+                       std::isfinite(c.truth_miss_distance) ? fmt::format("{:.3f}", c.truth_miss_distance) : std::string(),
+                       csv_field(c.object_source), conjunction_cdm_name(k, c));
+      ++k;
+    }
   return s;
 }
 
@@ -226,6 +284,20 @@ void write_results(const sim::RunResults& results, ResultsDirectory& out) {
   out.write_file("timeline.csv", timeline);
   if (results.satellites.size() > 1) out.write_file("pairs.csv", pairs_csv(results));
   if (has_plan_diagnostics(results)) out.write_file("plans.csv", plans_csv(results));  // issue #13
+  if (results.conjunction_screening) {
+    out.write_file("conjunctions.csv", conjunctions_csv(results));
+    std::size_t k = 0;
+    for (const auto& sat : results.satellites)
+      for (const auto& c : sat.conjunctions) {
+        conjunction::ScreeningObject primary{c.satellite, c.satellite_id, nullptr};
+        ScreeningCdmOptions options;
+        options.hard_body_radius_m = c.hard_body_radius;
+        options.creation_date = c.screened.to_iso(TimeScale::UTC, 6);
+        out.write_file(conjunction_cdm_name(k++, c),
+                       write_cdm_kvn(screening_cdm(c.approach, primary, c.object, c.satellite_covariance,
+                                                   c.object_covariance, c.screening, options)));
+      }
+  }
   out.write_file("ephemeris.oem", oem);
   out.commit();
 }

@@ -24,6 +24,12 @@ std::string pairs_csv(const sim::RunResults& results);
 // planner returned any (the DA planner's per-cycle drift, ΔV, peak thrust, predicted miss).
 std::string plans_csv(const sim::RunResults& results);
 bool has_plan_diagnostics(const sim::RunResults& results);
+// conjunctions.csv (the [conjunctions] pipeline, issue #17): one row per assessment — satellite,
+// planning epoch, object, TCA, miss (RTN), Mahalanobis distance, Pc and its method, whether it was
+// above the threshold and what was done, the truth's closest approach, the CDM file written for
+// it (cdm-NNNN-<object id>.kvn, CCSDS 508.0-B-1 by sk/io/cdm_screening). Written, with the CDMs,
+// when the scenario has the section (header only when nothing came close).
+std::string conjunctions_csv(const sim::RunResults& results);
 
 // Writes the result files into `directory`, which appears whole or not at all (ResultsDirectory:
 // the previous set stays until the new one is complete). Throws InputError for an unusable

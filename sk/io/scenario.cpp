@@ -12,6 +12,8 @@
 #include "sk/core/frames.hpp"
 #include "sk/core/input_file.hpp"
 #include "sk/io/detail/scenario_table.hpp"
+#include "sk/conjunction/assess.hpp"
+#include "sk/io/catalogue.hpp"
 #include "sk/io/detail/toml_table.hpp"
 #include "sk/io/toml_guard.hpp"
 
@@ -550,6 +552,47 @@ const char* const satellite_tables[] = {"spacecraft", "thrusters", "initial_stat
 
 }  // namespace
 
+// [conjunctions]: the catalogue and the screening, assessment and avoidance settings of the run's
+// conjunction pipeline (sk/sim/scenario.hpp ConjunctionSettings). The catalogue files are read here,
+// each object's trajectory built over the run and its look-ahead.
+sim::ConjunctionSettings parse_conjunctions(StrictTable t, const std::string& base, const sim::Scenario& s) {
+  sim::ConjunctionSettings c;
+  c.look_ahead = t.bounded("look_ahead_days", 7.0, 0.0, 60.0, true) * day;
+  if (c.look_ahead < 3600.0) t.fail("look_ahead_days", "must be at least one hour");
+  if (t.has("volume_m")) {
+    const Vec3d v = t.vector3("volume_m");
+    for (int i = 0; i < 3; ++i)
+      if (!(v(i) >= 1.0 && v(i) <= 1e8)) t.fail("volume_m", "each size (R, T, N) must lie in [1, 1e8] m");
+    c.volume.radial_m = v(0);
+    c.volume.in_track_m = v(1);
+    c.volume.cross_track_m = v(2);
+  }
+  c.volume.shape = t.choice("volume_shape", "ellipsoid", {"ellipsoid", "box"}) == "box" ? conjunction::VolumeShape::box
+                                                                                        : conjunction::VolumeShape::ellipsoid;
+  c.coarse_step = t.bounded("coarse_step_s", 600.0, 1.0, 86400.0);
+  c.fine_step = t.bounded("fine_step_s", 20.0, 0.1, 86400.0);
+  if (c.fine_step > c.coarse_step) t.fail("fine_step_s", "must not exceed coarse_step_s");
+  c.hard_body_radius = t.bounded("hard_body_radius_m", 20.0, 0.0, conjunction::max_hard_body_radius_m, true);
+  c.pc_threshold = t.bounded("pc_threshold", 1e-4, 0.0, 1.0, true, true);
+  c.method = t.choice("method", "foster", {"foster", "chan", "alfano", "patera"});
+  c.screen_fleet = t.boolean("screen_fleet", true);
+  const std::vector<std::string> files = t.strings("catalogue");
+  if (files.empty() && !(c.screen_fleet && s.satellites.size() > 1))
+    t.fail("catalogue", "no catalogue file (and no fleet to screen): give one or more TLE, OMM or OEM files");
+  t.finish();  // every key checked before any file is read
+  io::CatalogueSpan span;
+  span.start = s.epoch - day;
+  span.end = s.end() + c.look_ahead + day;
+  span.rotation = std::make_shared<const conjunction::TemeToGcrf>(span.start, span.end);
+  span.require_coverage = false;
+  for (const std::string& f : files) {
+    const std::string path = detail::resolve_path(base, f);
+    for (conjunction::CatalogueObject& o : io::read_catalogue_file(path, span)) c.catalogue.push_back(std::move(o));
+    c.files.push_back(path);
+  }
+  return c;
+}
+
 sim::Scenario parse_scenario(std::string_view text, const std::string& source, const std::string& base) {
   if (text.size() > max_scenario_bytes)
     throw InputError(source, 0, "", "the scenario is larger than " + describe_bytes(max_scenario_bytes));
@@ -620,6 +663,7 @@ sim::Scenario detail::parse_scenario_table(const toml::table& root, const std::s
     s.output.ephemeris_step = t.bounded("ephemeris_step_s", 3600.0, 1.0, 864000.0);
     t.finish();
   }
+  if (top.has("conjunctions")) s.conjunctions = parse_conjunctions(top.table("conjunctions"), base, s);
   top.finish();
   sim::check_scenario(s);
   return s;

@@ -16,6 +16,7 @@
 #include "sk/orbit/relative.hpp"
 #include "sk/orbit/synchronous.hpp"
 #include "sk/propagate/propagator.hpp"
+#include "sk/sim/conjunction_pipeline.hpp"
 #include "sk/sim/force_model.hpp"
 #include "sk/sim/initial_state.hpp"
 #include "sk/sim/orbit_determination.hpp"
@@ -58,6 +59,7 @@ constexpr double day = 86400.0;
 struct SatelliteLoop {
   std::unique_ptr<maneuver::Planner> planner;
   std::unique_ptr<BallisticPredictor> predictor;
+  std::unique_ptr<BallisticPredictor> truth_checker;  // conjunctions: the truth's misses (not counted)
   std::shared_ptr<long> prediction_evaluations = std::make_shared<long>(0);
   std::unique_ptr<detail::TruthRun> truth;
   std::unique_ptr<detail::OrbitDetermination> od;
@@ -223,6 +225,54 @@ void update_followers(const Scenario& scenario, const std::vector<SatelliteLoop>
   }
 }
 
+// The conjunction pipeline after a plan (sk/sim/conjunction_pipeline.hpp): the plan's predicted
+// trajectory screened and assessed; above the threshold, the record says what was done.
+void screen_plan(const Scenario& scenario, std::size_t i, const SatelliteLoop& l, const maneuver::PlanningContext& context,
+                 maneuver::ManeuverPlan& plan, SatelliteResults& res) {
+  const ConjunctionSettings& cs = *scenario.conjunctions;
+  const SatelliteScenario& sat = scenario.satellites[i];
+  const Epoch until = std::min(context.epoch + cs.look_ahead, scenario.end() + cs.look_ahead);
+  const auto prediction = l.predictor->predict(context.epoch, context.estimated_state, context.mass, until, plan.burns);
+  // The operator's uncertainty of the estimate: the orbit-determination model's covariance, or
+  // with perfect orbit determination (the truth as estimate) de Bruijn 2017 Table 2.5's all the same.
+  const Mat6d covariance = sat.orbit_determination.model == OrbitDeterminationModel::perfect
+                               ? table_2_5_od_covariance()
+                               : sat.orbit_determination.covariance_rtn;
+  std::vector<ConjunctionRecord> records = detail::screen_prediction(cs, sat.name, sat.object_id, context.epoch,
+                                                                     prediction, context.estimated_state, covariance);
+  for (ConjunctionRecord& r : records) {
+    if (r.above_threshold) {
+      r.action = "above threshold: no avoidance manoeuvre designed";
+      res.warnings.push_back(fmt::format(
+          "conjunction with {} ({}) at {} UTC: Pc {:.3g} ({}) above the threshold {:.3g}, miss {:.0f} m "
+          "(screened {} UTC); no avoidance manoeuvre was designed",
+          r.object.name, r.object.id, r.approach.tca.to_iso(TimeScale::UTC, 3), r.pc, r.method, cs.pc_threshold,
+          r.approach.miss_distance_m, context.epoch.to_iso(TimeScale::UTC, 0)));
+    }
+    res.conjunctions.push_back(std::move(r));
+  }
+}
+
+// The truth's closest approach for every assessed conjunction whose TCA fell in the last advance.
+void truth_misses(const ConjunctionSettings& cs, const SatelliteLoop& l, const propagate::SampledState& start,
+                  const Epoch& from, const Epoch& until, SatelliteResults& res) {
+  constexpr double window = 300.0;
+  for (ConjunctionRecord& r : res.conjunctions) {
+    if (!(r.approach.tca > from && r.approach.tca <= until) || !std::isnan(r.truth_miss_distance)) continue;
+    // The latest exact truth state at or before the search window.
+    propagate::SampledState begin = start;
+    for (const auto& s : l.truth->metric_samples())
+      if (s.epoch <= r.approach.tca - window + 1e-6 && s.epoch > begin.epoch) begin = s;
+    double miss = 0.0;
+    Epoch when;
+    if (detail::truth_closest_approach(begin, *l.truth_checker, res.burns, *cs.catalogue[r.approach.secondary].object.trajectory,
+                                       r.approach.tca, window, miss, when)) {
+      r.truth_miss_distance = miss;
+      r.truth_tca = when;
+    }
+  }
+}
+
 }  // namespace
 
 RunResults run(const Scenario& scenario, const RunOptions& options) {
@@ -237,6 +287,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
   out.end = scenario.end();
   out.seed = options.seed.value_or(scenario.seed);
   out.run = options.run;
+  out.conjunction_screening = scenario.conjunctions.has_value();
   const std::size_t n = scenario.satellites.size();
 
   // The spans: the planners look ahead of each planning epoch; the luni-solar fits reach over their
@@ -284,6 +335,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
     l.od = std::make_unique<detail::OrbitDetermination>(sat.orbit_determination, key);
     l.planner = detail::make_planner(sat, scenario.epoch, slots[i]);
     l.predictor = std::make_unique<BallisticPredictor>(nominal[i], l.prediction_evaluations);
+    l.truth_checker = std::make_unique<BallisticPredictor>(nominal[i], std::make_shared<long>(0));
     l.next_plan = l.planner ? scenario.epoch : out.end;
     l.frame = slot ? slot->frame.get() : nullptr;
     for (const auto& sensor : sat.sensors) {
@@ -352,6 +404,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
                          e.message() + " (" + scenario.satellites[i].name + ", plan of " + t.to_iso(TimeScale::UTC, 0) + " UTC)");
       }
       SatelliteResults& res = out.satellites[i];
+      if (scenario.conjunctions) screen_plan(scenario, i, l, context, plan, res);
       res.plans += 1;
       if (!plan.diagnostics.empty()) res.plan_diagnostics.push_back({t, plan.diagnostics});  // issue #13
       res.metrics.firings_dropped += static_cast<int>(plan.dropped.size());
@@ -391,7 +444,11 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
     Epoch until = out.end;
     for (const auto& l : loop)
       if (l.planner && l.next_plan < until) until = l.next_plan;
+    std::vector<propagate::SampledState> advance_start(n);
+    for (std::size_t i = 0; i < n; ++i) advance_start[i] = {loop[i].truth->now(), loop[i].truth->state(), loop[i].truth->mass()};
     for (auto& l : loop) l.truth->advance_to(until);
+    if (scenario.conjunctions)
+      for (std::size_t i = 0; i < n; ++i) truth_misses(*scenario.conjunctions, loop[i], advance_start[i], t, until, out.satellites[i]);
     if (n > 1) {
       update_pairs(scenario, loop, options.metric_step, out);
       update_followers(scenario, loop, out);

@@ -5,11 +5,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sk/conjunction/catalogue.hpp"
+#include "sk/conjunction/screening.hpp"
 #include "sk/core/epoch.hpp"
 #include "sk/core/types.hpp"
 #include "sk/maneuver/burn.hpp"
@@ -79,6 +82,31 @@ struct PlanDiagnostics {
   std::map<std::string, double> values;
 };
 
+// One assessment of a close approach by the conjunction pipeline (sk/sim/conjunction_pipeline.hpp):
+// the planning epoch whose prediction was screened, the approach as screened (both states at TCA,
+// the miss in the satellite's RTN axes), the covariances it was assessed with, the probability, and
+// what was done. A conjunction seen from several planning epochs has one record each (as an operator
+// receives successive CDMs); conjunctions.csv and one CDM per record are written from them.
+struct ConjunctionRecord {
+  Epoch screened;  // the planning epoch
+  conjunction::CloseApproach approach;
+  std::string satellite, satellite_id;
+  conjunction::ScreeningObject object;  // name and id (its trajectory is not kept)
+  std::string object_source;
+  conjunction::ObjectCovariance satellite_covariance, object_covariance;
+  conjunction::ScreeningOptions screening;  // span and volume, for the CDM
+  double hard_body_radius = 0.0;
+  std::string method;
+  double pc = 0.0;
+  double mahalanobis_sq = 0.0;
+  bool above_threshold = false;
+  std::string action;  // "none" below the threshold; what was done above it
+  // The truth's closest approach to the object near TCA (the satellite's executed trajectory; NaN
+  // when the run ended before it or the object's trajectory does not reach it).
+  double truth_miss_distance = std::numeric_limits<double>::quiet_NaN();
+  Epoch truth_tca;
+};
+
 struct SatelliteResults {
   std::string name;
   std::string object_id = "UNKNOWN";
@@ -97,6 +125,7 @@ struct SatelliteResults {
   std::vector<SensorMetrics> sensors;       // one per sensor of the scenario's satellite
   std::optional<LeoGroundTrackMetrics> leo;  // leo2 (issue #16): aoc planner only
   std::vector<PlanDiagnostics> plan_diagnostics;  // plans that returned diagnostics (issue #13)
+  std::vector<ConjunctionRecord> conjunctions;     // the [conjunctions] pipeline's assessments
 };
 
 // The closest approach of two satellites over the run, on the metric sampling grid: the 3D
@@ -121,6 +150,7 @@ struct RunResults {
   std::uint64_t run = 0;  // Monte Carlo run index of the random streams
   std::vector<SatelliteResults> satellites;
   std::vector<PairResults> pairs;  // every pair, for two or more satellites
+  bool conjunction_screening = false;  // the scenario had a [conjunctions] section
   std::vector<std::string> warnings;
   double wall_time = 0.0;  // s
 

@@ -16,6 +16,8 @@
 #include "sk/core/types.hpp"
 #include "sk/collocation/relative_windows.hpp"
 #include "sk/collocation/sensor_cones.hpp"
+#include "sk/conjunction/catalogue.hpp"
+#include "sk/conjunction/screening.hpp"
 #include "sk/dynamics/dynamics.hpp"
 #include "sk/geo/conventional_planner.hpp"
 #include "sk/leo/aoc_planner.hpp"  // leo2 (issue #16): the aoc alternative
@@ -149,6 +151,27 @@ struct OutputSettings {
   double ephemeris_step = 3600.0;  // s between ephemeris.oem records
 };
 
+// The conjunction pipeline of every planning cycle (the [conjunctions] section): after a satellite
+// plans, its predicted trajectory (orbit-determination estimate and planned burns, planning force
+// model) is screened over the look-ahead against the catalogue and the fleet's other satellites
+// (sk/conjunction/screening); each close approach is assessed (2D Pc of the combined covariance:
+// the satellite's orbit-determination covariance and the object's own, sk/conjunction/catalogue);
+// and, above the Pc threshold, an avoidance manoeuvre is designed and merged into the plan.
+struct ConjunctionSettings {
+  // Every object with its trajectory over [epoch − 1 d, end + look_ahead + 1 d] (an ephemeris may
+  // cover less: it is screened where it is defined).
+  std::vector<conjunction::CatalogueObject> catalogue;
+  std::vector<std::string> files;  // where they came from, for the results
+  conjunction::ScreeningVolume volume;
+  double look_ahead = 7.0 * 86400.0;  // s after each planning epoch
+  double coarse_step = 600.0;         // s, the screening sieve (sk/conjunction/screening.hpp)
+  double fine_step = 20.0;            // s
+  double hard_body_radius = 20.0;     // m, combined
+  double pc_threshold = 1e-4;         // avoidance is designed above it
+  std::string method = "foster";      // the Pc method the threshold applies to
+  bool screen_fleet = true;           // the other satellites' predicted trajectories too
+};
+
 struct Scenario {
   std::string name = "scenario";
   std::string source;  // the file it came from ("<embedded default scenario>" for the default)
@@ -160,6 +183,7 @@ struct Scenario {
   std::vector<SatelliteScenario> satellites;  // planned in this order (a fleet's leader first)
   std::uint64_t seed = 1;  // of every random stream of the run (sk/core/random.hpp)
   OutputSettings output;
+  std::optional<ConjunctionSettings> conjunctions;
 
   Scenario();
   Epoch end() const { return epoch + duration; }

@@ -1,0 +1,128 @@
+// Hostile [conjunctions] sections (issue #17 part 4): examples/geo-screening.toml edited key by key;
+// every bad value is refused with the file, the line of the key and its dotted name, before any run;
+// a bad catalogue file is refused with the catalogue file's own name and line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sk/core/error.hpp"
+#include "sk/io/scenario.hpp"
+
+namespace {
+
+using namespace sk;
+
+const std::string examples = std::string(SK_SOURCE_DIR) + "/examples";
+
+std::string screening_example() {
+  std::ifstream in(examples + "/geo-screening.toml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string edited(const std::string& from, const std::string& to) {
+  std::string t = screening_example();
+  const auto pos = t.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return pos == std::string::npos ? t : t.replace(pos, from.size(), to);
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+void expect_refused(const std::string& text, const std::string& key, const std::string& needle, const std::string& part) {
+  try {
+    (void)io::parse_scenario(text, "bad.toml", examples);
+    FAIL() << "accepted (key " << key << ")";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "bad.toml") << e.what();
+    EXPECT_EQ(e.key(), key) << e.what();
+    if (!needle.empty()) {
+      EXPECT_EQ(e.line(), line_of(text, needle)) << e.what();
+    }
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(HostileConjunctionScenario, TheExampleReadsItsCatalogue) {
+  const sim::Scenario s = io::parse_scenario(screening_example(), "geo-screening.toml", examples);
+  ASSERT_TRUE(s.conjunctions.has_value());
+  const sim::ConjunctionSettings& c = *s.conjunctions;
+  EXPECT_EQ(c.catalogue.size(), 501u);  // 500 synthetic element sets and the planted ephemeris
+  EXPECT_EQ(c.catalogue.back().object.name, "PLANTED-DEBRIS");
+  EXPECT_EQ(c.catalogue.back().covariances.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.look_ahead, 7.0 * 86400.0);
+  EXPECT_DOUBLE_EQ(c.volume.radial_m, 2000.0);
+  EXPECT_DOUBLE_EQ(c.volume.cross_track_m, 25000.0);
+  EXPECT_DOUBLE_EQ(c.hard_body_radius, 20.0);
+  EXPECT_DOUBLE_EQ(c.pc_threshold, 1e-4);
+  EXPECT_EQ(c.method, "foster");
+}
+
+TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = 0 "), "conjunctions.look_ahead_days", "look_ahead_days = 0", "");
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = nan "), "conjunctions.look_ahead_days", "look_ahead_days = nan", "");
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = 1e9 "), "conjunctions.look_ahead_days", "look_ahead_days = 1e9", "");
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = 0.01 "), "conjunctions.look_ahead_days", "look_ahead_days = 0.01", "one hour");
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = \"a week\" "), "conjunctions.look_ahead_days", "look_ahead_days", "");
+  expect_refused(edited("volume_m = [2000, 25000, 25000]", "volume_m = [2000, -1, 25000]"), "conjunctions.volume_m", "volume_m", "[1, 1e8]");
+  expect_refused(edited("volume_m = [2000, 25000, 25000]", "volume_m = [2000, 25000]"), "conjunctions.volume_m", "volume_m", "");
+  expect_refused(edited("volume_m = [2000, 25000, 25000]", "volume_m = [2000, nan, 25000]"), "conjunctions.volume_m", "volume_m", "");
+  expect_refused(edited("hard_body_radius_m = 20 ", "hard_body_radius_m = 0 "), "conjunctions.hard_body_radius_m", "hard_body_radius_m = 0", "");
+  expect_refused(edited("hard_body_radius_m = 20 ", "hard_body_radius_m = 1e6 "), "conjunctions.hard_body_radius_m", "hard_body_radius_m = 1e6", "");
+  expect_refused(edited("pc_threshold = 1e-4 ", "pc_threshold = 1.5 "), "conjunctions.pc_threshold", "pc_threshold = 1.5", "");
+  expect_refused(edited("pc_threshold = 1e-4 ", "pc_threshold = 0 "), "conjunctions.pc_threshold", "pc_threshold = 0", "");
+  expect_refused(edited("method = \"foster\" ", "method = \"magic\" "), "conjunctions.method", "method = \"magic\"", "foster");
+  expect_refused(edited("method = \"foster\" ", "method = \"foster\"\nfine_step_s = 900 "), "conjunctions.fine_step_s", "fine_step_s = 900", "coarse_step_s");
+  expect_refused(edited("method = \"foster\" ", "method = \"foster\"\nvolume_shape = \"sphere\" "), "conjunctions.volume_shape", "volume_shape", "ellipsoid");
+  expect_refused(edited("method = \"foster\" ", "method = \"foster\"\npc_treshold = 1e-3 "), "conjunctions.pc_treshold", "pc_treshold", "");
+  expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = []"),
+                 "conjunctions.catalogue", "catalogue = []", "no catalogue file");
+  expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = [3]"),
+                 "conjunctions.catalogue", "catalogue = [3]", "");
+}
+
+TEST(HostileConjunctionScenario, BadCatalogueFilesNameThemselves) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sk-hostile-conjunctions";
+  std::filesystem::create_directories(dir);
+  auto refused = [&](const std::string& name, const std::string& content, const std::string& part) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary) << content;
+    const std::string text = edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]",
+                                    "catalogue = [\"" + path + "\"]");
+    try {
+      (void)io::parse_scenario(text, "bad.toml", examples);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  refused("empty.tle", "", "empty");
+  refused("garbage.tle", "\x01\x02 not a TLE\n", "");
+  refused("checksum.tle",
+          "1 28626U 05008A   06176.46683397 -.00000205  00000-0  10000-3 0  2191\n"
+          "2 28626   0.0019 286.9433 0000335  13.7918  55.6504  1.00270176  4891\n",
+          "checksum");
+  refused("truncated.oem", "CCSDS_OEM_VERS = 2.0\nCREATION_DATE = 2010-01-01T00:00:00\nORIGINATOR = x\n\nMETA_START\nOBJECT_NAME = A\n", "");
+  std::filesystem::remove_all(dir);
+  // A file that is not there.
+  const std::string missing = (dir / "missing.tle").string();
+  try {
+    (void)io::parse_scenario(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]",
+                                    "catalogue = [\"" + missing + "\"]"),
+                             "bad.toml", examples);
+    ADD_FAILURE() << "a missing catalogue file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
