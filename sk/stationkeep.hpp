@@ -125,7 +125,9 @@
 
 // cam: low-thrust collision-avoidance manoeuvres (Dani 2022)
 #include "sk/cam/flow.hpp"
+#include "sk/cam/eoe.hpp"
 #include "sk/cam/gauss.hpp"
+#include "sk/cam/geo_model.hpp"
 #include "sk/cam/geo_target.hpp"
 #include "sk/cam/grid.hpp"
 #include "sk/cam/polynomial.hpp"
