@@ -127,6 +127,7 @@
 #include "sk/cam/flow.hpp"
 #include "sk/cam/eoe.hpp"
 #include "sk/cam/gauss.hpp"
+#include "sk/cam/geo_cam.hpp"
 #include "sk/cam/geo_model.hpp"
 #include "sk/cam/geo_target.hpp"
 #include "sk/cam/grid.hpp"
