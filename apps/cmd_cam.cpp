@@ -1,11 +1,13 @@
 // stationkeep cam design FILE.cdm: the low-thrust collision-avoidance manoeuvre of Dani 2022
-// (energy-optimal PTPM or PTOM over a grid of start and return spans, the minimum-Δv choice) for the
+// (energy-optimal PTPM or PTOM over a grid of start and return spans, or, with --method geo, GEO
+// station keeping combined with avoidance, Dani 2022 ch. 4; the minimum-Δv choice) for the
 // conjunction of a CCSDS CDM, written to --output DIR: maneuvers.csv, thrust.csv (the acceleration
-// profile and the manoeuvred trajectory), grid.csv and summary.json with pc_before, pc_after (at
-// the TCA recomputed from the re-propagated trajectory), smd_after, dv_total_mps, tca_utc_after,
-// method.
+// profile and the manoeuvred trajectory), trajectory.oem (CCSDS OEM of the manoeuvred trajectory),
+// grid.csv and summary.json with pc_before, pc_after (at the TCA recomputed from the re-propagated
+// trajectory), smd_after, dv_total_mps, tca_utc_after, method.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <memory>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "sk/cam/geo_cam.hpp"
 #include "sk/cam/grid.hpp"
 #include "sk/cam/truth.hpp"
 #include "sk/conjunction/assess.hpp"
@@ -22,8 +25,10 @@
 #include "sk/core/constants.hpp"
 #include "sk/core/epoch.hpp"
 #include "sk/core/error.hpp"
+#include "sk/core/frames.hpp"
 #include "sk/core/input_file.hpp"
 #include "sk/io/cdm.hpp"
+#include "sk/io/oem.hpp"
 #include "sk/io/results_directory.hpp"
 
 namespace sk::app {
@@ -33,10 +38,13 @@ struct CamArgs {
   std::string file;
   std::string method = "ptpm";
   std::string pc_limit = "1e-6";
-  std::string a_max = "1.5e-5";  // Dani 2022 §3.3, LEO
+  std::optional<std::string> a_max;  // Dani 2022: 1.5e-5 m/s² in LEO (§3.3), 6.7e-5 in GEO (§4.3.1)
   std::string linearisations = "1";
-  std::string dtheta1 = "0.25:3:0.25";
-  std::string dtheta2 = "0.25:1:0.25";
+  std::optional<std::string> dtheta1;  // LEO 0.25:3:0.25, GEO 0.5:2:0.5
+  std::optional<std::string> dtheta2;  // LEO 0.25:1:0.25, GEO 0.5:2:0.5
+  std::optional<std::string> slot_longitude;  // GEO, deg
+  std::string window = "0.5";                 // GEO longitude window δ, deg (digest §3.6.1)
+  std::string target = "analytical";          // GEO target
   std::optional<std::string> hbr_m;
   std::string output;
 };
@@ -111,13 +119,61 @@ Epoch tca_of(const conjunction::Cdm& cdm) {
   }
 }
 
+
+// The sidereal angle Θ of the model's Earth-fixed frame at TCA (sk/cam/geo_model.hpp): the angle of
+// the Earth-fixed x-axis in the CDM's inertial frame, from the frame chain of sk/core/frames (no
+// EOP: UT1 = UTC, which moves it by < 0.004°). For an Earth-fixed CDM frame geometry_of() already
+// uses the Earth-fixed axes at TCA as the inertial ones, so Θ = 0.
+double sidereal_angle_at(const conjunction::Cdm& cdm, const Epoch& tca) {
+  const std::string frame = cdm.objects[0].ref_frame();
+  if (conjunction::is_earth_fixed_frame(frame)) return 0.0;
+  const FrameRotation rot = frame_rotation(parse_frame(frame), Frame::ITRF, tca);
+  return std::atan2(rot.rotation(0, 1), rot.rotation(0, 0));
+}
+
+// The manoeuvred trajectory as a CCSDS OEM in the CDM's frame (Earth-fixed frames: the inertial
+// axes that coincide with them at TCA, as in geometry_of(), labelled as such in a comment).
+std::string trajectory_oem(const conjunction::Cdm& cdm, const Epoch& tca, const std::vector<double>& t_s,
+                           const std::vector<Vec6d>& states, const std::string& method) {
+  io::Oem oem;
+  oem.creation_date = tca.to_iso(TimeScale::UTC, 3);  // reproducible: the design's TCA, not "now"
+  io::OemSegment seg;
+  const std::string frame = cdm.objects[0].ref_frame();
+  const bool fixed = conjunction::is_earth_fixed_frame(frame);
+  seg.metadata.object_name = cdm.objects[0].name().empty() ? "OBJECT1" : cdm.objects[0].name();
+  seg.metadata.object_id = cdm.objects[0].designator().empty() ? "UNKNOWN" : cdm.objects[0].designator();
+  seg.metadata.ref_frame = fixed ? "GCRF" : frame;
+  seg.metadata.start_time = tca + t_s.front();
+  seg.metadata.stop_time = tca + t_s.back();
+  seg.metadata.interpolation = "HERMITE";
+  seg.metadata.interpolation_degree = 3;
+  seg.comments.push_back(fmt::format("stationkeep cam design --method {}: the manoeuvred primary of {}", method,
+                                     printable(cdm.source, 200)));
+  if (fixed) {
+    seg.comments.push_back("inertial axes coinciding with the CDM's Earth-fixed " + frame + " at TCA");
+  }
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    io::OemStateLine l;
+    l.epoch = tca + t_s[i];
+    l.state = states[i];
+    seg.states.push_back(l);
+  }
+  oem.segments.push_back(seg);
+  return io::format_oem(oem);
+}
+
+void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::vector<double>& d1,
+                    const std::vector<double>& d2, const conjunction::AssessmentOptions& ao);
+
 void run_design(const CamArgs& a) {
   // Options first: a bad option costs no computation.
-  if (a.method != "ptpm" && a.method != "ptom") {
-    throw InputError(fmt::format("option --method '{}': choose ptpm or ptom", printable(a.method, 80)));
+  if (a.method != "ptpm" && a.method != "ptom" && a.method != "geo") {
+    throw InputError(fmt::format("option --method '{}': choose ptpm, ptom or geo", printable(a.method, 80)));
   }
+  const bool geo = a.method == "geo";
   const double pc_limit = parse_number(a.pc_limit, "--pc-limit", 0.0, 0.5, "expected a probability in (0, 0.5]");
-  const double a_max = parse_number(a.a_max, "--a-max", 0.0, 1.0, "expected an acceleration in (0, 1] m/s^2");
+  const double a_max = parse_number(a.a_max.value_or(geo ? "6.7e-5" : "1.5e-5"), "--a-max", 0.0, 1.0,
+                                    "expected an acceleration in (0, 1] m/s^2");
   const double nlin = parse_number(a.linearisations, "--linearisations", 0.0, 10.0, "expected a whole number 1 to 10");
   if (nlin != std::floor(nlin)) {
     throw InputError(fmt::format("option --linearisations '{}': expected a whole number 1 to 10",
@@ -126,8 +182,8 @@ void run_design(const CamArgs& a) {
   cam::GridOptions grid_options;
   grid_options.method = a.method;
   grid_options.ptpm.linearisations = static_cast<int>(nlin);
-  grid_options.dtheta1 = parse_spans(a.dtheta1, "--dtheta1");
-  grid_options.dtheta2 = parse_spans(a.dtheta2, "--dtheta2");
+  grid_options.dtheta1 = parse_spans(a.dtheta1.value_or(geo ? "0.5:2:0.5" : "0.25:3:0.25"), "--dtheta1");
+  grid_options.dtheta2 = parse_spans(a.dtheta2.value_or(geo ? "0.5:2:0.5" : "0.25:1:0.25"), "--dtheta2");
   if (grid_options.dtheta1.size() * grid_options.dtheta2.size() > 2000) {
     throw InputError("options --dtheta1 and --dtheta2: more than 2000 grid points");
   }
@@ -137,6 +193,11 @@ void run_design(const CamArgs& a) {
     ao.hard_body_radius_m = parse_number(*a.hbr_m, "--hbr", 0.0, conjunction::max_hard_body_radius_m,
                                          "expected a radius in m, above 0 and at most 10000");
   }
+  if (geo) {
+    run_geo_design(a, pc_limit, a_max, grid_options.dtheta1, grid_options.dtheta2, ao);
+    return;
+  }
+  if (a.slot_longitude) throw InputError("option --slot-longitude: only with --method geo");
   io::ResultsDirectory out(a.output);
   out.prepare();
 
@@ -222,6 +283,17 @@ void run_design(const CamArgs& a) {
                 {"pc_after", truth.after.pc_chan},
                 {"pc_after_foster", truth.after.pc_foster}};
   j["warnings"] = before.warnings;
+  {
+    std::vector<double> ts;
+    std::vector<Vec6d> xs;
+    for (const auto& s : thrust) {
+      ts.push_back(s.t_s);
+      Vec6d x;
+      x << s.r, s.v;
+      xs.push_back(x);
+    }
+    out.write_file("trajectory.oem", trajectory_oem(cdm, tca, ts, xs, best.method));
+  }
   out.write_file("grid.csv", grid_csv);
   out.write_file("thrust.csv", thrust_csv);
   out.write_file("maneuvers.csv", maneuvers_csv);
@@ -232,6 +304,147 @@ void run_design(const CamArgs& a) {
              after.pc_chan, problem.smd_before, after.smd, a.output);
 }
 
+
+void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::vector<double>& d1,
+                    const std::vector<double>& d2, const conjunction::AssessmentOptions& ao) {
+  if (!a.slot_longitude) {
+    throw InputError("option --slot-longitude: required with --method geo (the slot centre, degrees East)");
+  }
+  const double slot_deg = parse_number(*a.slot_longitude, "--slot-longitude", -360.0, 360.0,
+                                       "expected a longitude in (-360, 360] degrees East");
+  const double window_deg = parse_number(a.window, "--window", 0.0, 10.0, "expected a full window width in (0, 10] degrees");
+  if (a.target != "analytical" && a.target != "numerical") {
+    throw InputError(fmt::format("option --target '{}': choose analytical or numerical", printable(a.target, 80)));
+  }
+  if (d1.size() * d2.size() > 400) throw InputError("options --dtheta1 and --dtheta2: more than 400 GEO grid points");
+  io::ResultsDirectory out(a.output);
+  out.prepare();
+
+  const conjunction::Cdm cdm = io::read_cdm_file(a.file);
+  const conjunction::Assessment before = conjunction::assess(cdm, ao);
+  const Epoch tca = tca_of(cdm);
+  const cam::CamProblem problem = cam::make_problem(geometry_of(cdm, before.hard_body_radius_m), pc_limit);
+  cam::GeoModel model;
+  model.theta_tca = sidereal_angle_at(cdm, tca);
+  cam::GeoCamCase c = cam::make_geo_case(problem, model, slot_deg * constants::deg, window_deg * constants::deg);
+  double residence_s = cam::geo_residence_time(c, c.target);
+  if (a.target == "numerical") {
+    const cam::GeoNumericalTarget nt = cam::geo_numerical_target(c);
+    c.target = nt.target;
+    c.target_kind = "numerical";
+    residence_s = nt.residence_s;
+  }
+  cam::GeoGridResult grid;
+  try {
+    grid = cam::run_geo_grid(c, d1, d2);
+  } catch (const InputError& e) {
+    throw InputError(cdm.source, cdm.objects[0].line, e.key(), e.message());
+  }
+  if (grid.best < 0) throw NumericalError("cam design --method geo: no grid point met the constraint");
+  const cam::GeoCamSolution& best = grid.points[grid.best];
+  const cam::AfterAssessment after = cam::assess_after(problem, best.state_tca);
+  const std::vector<cam::GeoSample> hist = cam::sample_geo_cam(c, best, 1001);
+
+  std::string grid_csv =
+      "dtheta1_deg,dtheta2_deg,t1_s,t2_s,dv_mps,sk_only,nu,smd_sk_only,smd_tca,pc_chan_tca,bplane_xi_m,bplane_zeta_m,"
+      "reentry_error_m,box_violated,max_longitude_offset_deg,max_latitude_deg,peak_acceleration_mps2,constraint_met,"
+      "real_roots,cpu_ms\n";
+  for (const auto& s : grid.points) {
+    grid_csv += fmt::format("{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{},{:.9g},{:.9g},{:.9g},{:.6e},{:.6f},{:.6f},{:.6g},{},{:.6f},{:.6f},{:.6e},{},{},{:.4f}\n",
+                            s.timing.dtheta1 / constants::deg, s.timing.dtheta2 / constants::deg, s.timing.t1_s,
+                            s.timing.t2_s, s.dv_mps, s.sk_only ? 1 : 0, s.nu, s.smd_sk_only, s.smd_tca,
+                            conjunction::pc_chan(problem.chan_u, s.smd_tca, conjunction::chan_terms_seed003),
+                            s.bplane_m(0), s.bplane_m(1), s.reentry_position_error_m, s.box_violated ? 1 : 0,
+                            s.max_longitude_offset_deg, s.max_latitude_deg, s.peak_acceleration_mps2,
+                            s.constraint_met ? 1 : 0, s.real_roots, s.cpu_s * 1e3);
+  }
+  std::string thrust_csv =
+      "t_from_tca_s,utc,ax_mps2,ay_mps2,az_mps2,ar_mps2,at_mps2,an_mps2,a_norm_mps2,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,"
+      "longitude_deg,latitude_deg,a_m,ex,ey,ix,iy,l_deg\n";
+  std::vector<double> ts;
+  std::vector<Vec6d> xs;
+  for (const auto& s : hist) {
+    thrust_csv += fmt::format(
+        "{:.6f},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6f},{:.6f},{:.9f},{:.9f},{:.9f},{:.6f},{:.6f},"
+        "{:.3f},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f}\n",
+        s.t_s, (tca + s.t_s).to_iso(TimeScale::UTC, 3), s.a_inertial(0), s.a_inertial(1), s.a_inertial(2), s.a_rtn(0),
+        s.a_rtn(1), s.a_rtn(2), s.a_rtn.norm(), s.r(0), s.r(1), s.r(2), s.v(0), s.v(1), s.v(2),
+        s.longitude_rad / constants::deg, s.latitude_rad / constants::deg, s.eoe(0), s.eoe(1), s.eoe(2), s.eoe(3),
+        s.eoe(4), s.eoe(5) / constants::deg);
+    ts.push_back(s.t_s);
+    Vec6d x;
+    x << s.r, s.v;
+    xs.push_back(x);
+  }
+  const Epoch start = tca - best.timing.t1_s, end = tca + best.timing.t2_s;
+  std::string maneuvers_csv = "start_utc,end_utc,duration_s,dv_mps,method,dtheta1_deg,dtheta2_deg,peak_acceleration_mps2\n";
+  maneuvers_csv += fmt::format("{},{},{:.6f},{:.9g},{},{:.6g},{:.6g},{:.6e}\n", start.to_iso(), end.to_iso(),
+                               best.timing.t1_s + best.timing.t2_s, best.dv_mps, "geo", best.timing.dtheta1 / constants::deg,
+                               best.timing.dtheta2 / constants::deg, best.peak_acceleration_mps2);
+
+  nlohmann::json j;
+  j["method"] = "geo";
+  j["source"] = cdm.source;
+  j["tca_utc_before"] = tca.to_iso(TimeScale::UTC, 6);
+  j["tca_utc_after"] = (tca + after.tca_shift_s).to_iso(TimeScale::UTC, 6);
+  j["tca_shift_s"] = after.tca_shift_s;
+  j["pc_limit"] = pc_limit;
+  j["smd_target"] = problem.smd_target;
+  j["smd_before"] = problem.smd_before;
+  j["pc_before"] = before.pc.at("chan");
+  j["pc_before_foster"] = before.pc.at("foster");
+  j["smd_after"] = after.smd;
+  j["pc_after"] = after.pc_chan;
+  j["pc_after_foster"] = after.pc_foster;
+  j["pc_method"] = "chan (Dani 2022 Eq. 2.10, m = 3)";
+  j["miss_distance_after_m"] = after.miss_m;
+  j["smd_design_fixed_bplane"] = best.smd_tca;
+  j["smd_station_keeping_only"] = best.smd_sk_only;
+  j["station_keeping_alone_suffices"] = best.sk_only;
+  j["nu"] = best.nu;
+  j["dv_total_mps"] = best.dv_mps;
+  j["dtheta1_deg"] = best.timing.dtheta1 / constants::deg;
+  j["dtheta2_deg"] = best.timing.dtheta2 / constants::deg;
+  j["maneuver_start_utc"] = start.to_iso();
+  j["maneuver_end_utc"] = end.to_iso();
+  j["reentry_error_m"] = best.reentry_position_error_m;
+  j["peak_acceleration_mps2"] = best.peak_acceleration_mps2;
+  j["a_max_mps2"] = a_max;
+  j["peak_exceeds_a_max"] = best.peak_acceleration_mps2 > a_max;
+  j["burn_time_at_a_max_s"] = best.dv_mps / a_max;
+  j["grid_points"] = grid.points.size();
+  j["grid_points_station_keeping_alone"] =
+      std::count_if(grid.points.begin(), grid.points.end(), [](const cam::GeoCamSolution& s) { return s.sk_only; });
+  j["slot_longitude_deg"] = slot_deg;
+  j["window_deg"] = window_deg;
+  j["latitude_window_deg"] = c.latitude_window_rad / constants::deg;
+  j["box_violated"] = best.box_violated;
+  j["max_longitude_offset_deg"] = best.max_longitude_offset_deg;
+  j["max_latitude_deg"] = best.max_latitude_deg;
+  j["target"] = {{"kind", c.target_kind},
+                 {"a_m", c.target(0) * model.length_unit()},
+                 {"ex", c.target(1)},
+                 {"ey", c.target(2)},
+                 {"ix", c.target(3)},
+                 {"iy", c.target(4)},
+                 {"l_deg", std::fmod(c.target(5) / constants::deg + 360.0, 360.0)},
+                 {"residence_days_in_model", residence_s / 86400.0}};
+  j["sidereal_angle_tca_deg"] = model.theta_tca / constants::deg;
+  j["model"] = "linearised EOE, J2 and J22 (Dani 2022 §2.6)";
+  j["warnings"] = before.warnings;
+  out.write_file("trajectory.oem", trajectory_oem(cdm, tca, ts, xs, "geo"));
+  out.write_file("grid.csv", grid_csv);
+  out.write_file("thrust.csv", thrust_csv);
+  out.write_file("maneuvers.csv", maneuvers_csv);
+  out.write_file("summary.json", j.dump(2) + "\n");
+  out.commit();
+  fmt::print("{}: geo dv {:.4f} m/s over {:.0f} s, {}, Pc {:.3e} -> {:.3e} (SMD {:.3f} -> {:.4g}); box {}; results written to {}\n",
+             cdm.source, best.dv_mps, best.timing.t1_s + best.timing.t2_s,
+             best.sk_only ? "station keeping alone suffices (nu = 0)" : "avoidance constraint active",
+             before.pc.at("chan"), after.pc_chan, problem.smd_before, after.smd,
+             best.box_violated ? "violated during the manoeuvre" : "kept", a.output);
+}
+
 }  // namespace
 
 void register_cam(CLI::App& app) {
@@ -240,17 +453,23 @@ void register_cam(CLI::App& app) {
   auto* design = sub->add_subcommand("design", "energy-optimal avoidance manoeuvre for one CDM, over a grid of spans");
   auto args = std::make_shared<CamArgs>();
   design->add_option("file", args->file, "CDM file (KVN or XML)")->required();
-  design->add_option("--method", args->method, "ptpm (back to the nominal state) or ptom (back to the nominal orbit)")
+  design->add_option("--method", args->method,
+                     "ptpm (back to the nominal state), ptom (back to the nominal orbit) or geo (into the GEO "
+                     "station-keeping target)")
+      ->capture_default_str();
+  design->add_option("--slot-longitude", args->slot_longitude, "geo: slot centre, degrees East (required)");
+  design->add_option("--window", args->window, "geo: full longitude window, degrees")->capture_default_str();
+  design->add_option("--target", args->target, "geo: analytical (Soop 1994) or numerical (maximum residence) target")
       ->capture_default_str();
   design->add_option("--pc-limit", args->pc_limit, "probability to reach at TCA (Chan, m = 3)")->capture_default_str();
-  design->add_option("--a-max", args->a_max, "thruster acceleration in m/s^2 (reported against the profile)")
-      ->capture_default_str();
+  design->add_option("--a-max", args->a_max,
+                     "thruster acceleration in m/s^2 (reported against the profile; default 1.5e-5, geo 6.7e-5)");
   design->add_option("--linearisations", args->linearisations, "PTPM successive linearisations, 1 to 10")
       ->capture_default_str();
-  design->add_option("--dtheta1", args->dtheta1, "spans before TCA, revolutions: FIRST:LAST:STEP or one value")
-      ->capture_default_str();
-  design->add_option("--dtheta2", args->dtheta2, "spans after TCA, revolutions: FIRST:LAST:STEP or one value")
-      ->capture_default_str();
+  design->add_option("--dtheta1", args->dtheta1,
+                     "spans before TCA, revolutions: FIRST:LAST:STEP or one value (default 0.25:3:0.25, geo 0.5:2:0.5)");
+  design->add_option("--dtheta2", args->dtheta2,
+                     "spans after TCA, revolutions: FIRST:LAST:STEP or one value (default 0.25:1:0.25, geo 0.5:2:0.5)");
   design->add_option("--hbr", args->hbr_m, "combined hard-body radius in m (overrides the message)");
   design->add_option("-o,--output", args->output, "output directory")->required();
   design->callback([args] { run_design(*args); });

@@ -132,7 +132,7 @@ add_test(NAME cli.cam.design COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR
          --dtheta1 0.5:2:0.5 --dtheta2 0.5:1:0.5 -o ${CMAKE_BINARY_DIR}/cli-cam-design)
 set_tests_properties(cli.cam.design PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "ptpm dv 0\\.[0-9]+ m/s over [0-9]+ s, Pc 1\\.384e-01 -> 1\\.000e-06 .*results written")
-foreach(bad IN ITEMS "method|--method;bogus|option --method 'bogus': choose ptpm or ptom"
+foreach(bad IN ITEMS "method|--method;bogus|option --method 'bogus': choose ptpm, ptom or geo"
                      "pc0|--pc-limit;0|option --pc-limit '0': expected a probability"
                      "pcnan|--pc-limit;nan|option --pc-limit 'nan': expected a probability"
                      "amax|--a-max;-1|option --a-max '-1': expected an acceleration"
@@ -141,7 +141,8 @@ foreach(bad IN ITEMS "method|--method;bogus|option --method 'bogus': choose ptpm
                      "dtheta1|--dtheta1;5:1:1|option --dtheta1 '5:1:1': expected FIRST:LAST:STEP"
                      "dtheta2|--dtheta2;abc|option --dtheta2 'abc': expected FIRST:LAST:STEP"
                      "dtheta2big|--dtheta2;0.001:20:0.001|option --dtheta2 '0.001:20:0.001': expected FIRST:LAST:STEP"
-                     "hbr|--hbr;0|option --hbr '0': expected a radius")
+                     "hbr|--hbr;0|option --hbr '0': expected a radius"
+                     "slotleo|--slot-longitude;10|option --slot-longitude: only with --method geo")
   string(REPLACE "|" ";" parts "${bad}")
   list(GET parts 0 name)
   list(GET parts 1 opt)
@@ -151,6 +152,38 @@ foreach(bad IN ITEMS "method|--method;bogus|option --method 'bogus': choose ptpm
            ${opt} ${val} -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
   set_tests_properties(cli.cam.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "input error: ${msg}")
 endforeach()
+# --method geo (issue #15 items 4, 7; added by geocam): the GEO case of Dani 2022 Table 4.1 as the
+# digest reconstructs it: Chan Pc 4.629e-03 before (digest §4.2), station keeping alone takes it far
+# beyond the 1e-6 limit on every grid point (Dani 2022 Fig. 4.4), the longitude box is left during
+# the manoeuvre (Fig. 4.9); cli_check-free: the files are checked by tests/unit/cam (library) and here
+# by the printed line.
+add_test(NAME cli.cam.geo COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-geo-dani2022.cdm
+         --method geo --slot-longitude 358.61 --dtheta1 1:2:1 --dtheta2 1:2:1 -o ${CMAKE_BINARY_DIR}/cli-cam-geo)
+set_tests_properties(cli.cam.geo PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "geo dv 5\\.[0-9]+ m/s over [0-9]+ s, station keeping alone suffices \\(nu = 0\\), Pc 4\\.629e-03 -> 0\\.000e\\+00 .*box violated during the manoeuvre")
+foreach(bad IN ITEMS "noslot|--window;0.5|option --slot-longitude: required with --method geo"
+                     "slotnan|--slot-longitude;nan|option --slot-longitude 'nan': expected a longitude"
+                     "slotbig|--slot-longitude;400|option --slot-longitude '400': expected a longitude"
+                     "window|--window;0|option --window '0': expected a full window width"
+                     "target|--target;best|option --target 'best': choose analytical or numerical")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 opt)
+  list(GET parts 2 val)
+  list(GET parts 3 msg)
+  set(slot --slot-longitude 358.61)
+  if(name MATCHES "^(noslot|slotnan|slotbig)$")
+    set(slot)
+  endif()
+  add_test(NAME cli.cam.geo_bad_${name} COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-geo-dani2022.cdm
+           --method geo ${slot} ${opt} ${val} -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
+  set_tests_properties(cli.cam.geo_bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "input error: ${msg}")
+endforeach()
+# A LEO message is refused by the GEO method, naming the file, the primary's line and the key.
+add_test(NAME cli.cam.geo_bad_leo COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-leo-event1.cdm
+         --method geo --slot-longitude 10 --dtheta1 1 --dtheta2 1 -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
+set_tests_properties(cli.cam.geo_bad_leo PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "input error: .*cam-leo-event1.cdm:11: key .primary.: the GEO method needs a prograde elliptic primary orbit")
 add_test(NAME cli.cam.bad_cdm COMMAND stationkeep cam design ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDM-missing-TCA.txt
          -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
 set_tests_properties(cli.cam.bad_cdm PROPERTIES LABELS unit
