@@ -125,6 +125,7 @@
 
 // cam: low-thrust collision-avoidance manoeuvres (Dani 2022)
 #include "sk/cam/flow.hpp"
+#include "sk/cam/avoidance.hpp"
 #include "sk/cam/eoe.hpp"
 #include "sk/cam/gauss.hpp"
 #include "sk/cam/geo_cam.hpp"
