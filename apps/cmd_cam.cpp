@@ -431,6 +431,18 @@ void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::
                  {"residence_days_in_model", residence_s / 86400.0}};
   j["sidereal_angle_tca_deg"] = model.theta_tca / constants::deg;
   j["model"] = "linearised EOE, J2 and J22 (Dani 2022 §2.6)";
+  // Issue #15 item 8: the same manoeuvre flown open loop (RTN) in the project's force models.
+  const cam::GeoTruthCheck truth = cam::geo_truth_check(c, best, tca);
+  j["truth"] = {{"model", truth.check.model},
+                {"state_gap_at_tca_m", truth.check.state_gap_tca_m},
+                {"final_position_gap_m", truth.check.reentry_gap_m},
+                {"final_longitude_miss_deg", truth.final_longitude_miss_deg},
+                {"final_a_miss_m", truth.final_a_miss_m},
+                {"final_inclination_vector_miss", truth.final_inclination_vector_miss},
+                {"tca_utc_after", (tca + truth.check.after.tca_shift_s).to_iso(TimeScale::UTC, 6)},
+                {"smd_after", truth.check.after.smd},
+                {"pc_after", truth.check.after.pc_chan},
+                {"pc_after_foster", truth.check.after.pc_foster}};
   j["warnings"] = before.warnings;
   out.write_file("trajectory.oem", trajectory_oem(cdm, tca, ts, xs, "geo"));
   out.write_file("grid.csv", grid_csv);
