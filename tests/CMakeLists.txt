@@ -161,6 +161,11 @@ add_test(NAME cli.cam.geo COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/e
          --method geo --slot-longitude 358.61 --dtheta1 1:2:1 --dtheta2 1:2:1 -o ${CMAKE_BINARY_DIR}/cli-cam-geo)
 set_tests_properties(cli.cam.geo PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "geo dv 5\\.[0-9]+ m/s over [0-9]+ s, station keeping alone suffices \\(nu = 0\\), Pc 4\\.629e-03 -> 0\\.000e\\+00 .*box violated during the manoeuvre")
+# The numerical target (Dani 2022 §4.1.2) on one grid point: station keeping alone still suffices.
+add_test(NAME cli.cam.geo_numerical COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-geo-dani2022.cdm
+         --method geo --slot-longitude 358.61 --target numerical --dtheta1 1 --dtheta2 1 -o ${CMAKE_BINARY_DIR}/cli-cam-geo-numerical)
+set_tests_properties(cli.cam.geo_numerical PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "geo dv 5\\.[0-9]+ m/s over [0-9]+ s, station keeping alone suffices")
 foreach(bad IN ITEMS "noslot|--window;0.5|option --slot-longitude: required with --method geo"
                      "slotnan|--slot-longitude;nan|option --slot-longitude 'nan': expected a longitude"
                      "slotbig|--slot-longitude;400|option --slot-longitude '400': expected a longitude"
