@@ -13,6 +13,7 @@
 //   internal: sk/sim/planners.hpp  (how the closed loop sets up the planners of a scenario)
 //   internal: sk/io/detail/toml_table.hpp  (the readers' strict TOML tables; not installed)
 //   internal: sk/io/cdm_detail.hpp  (the CDM keyword table shared by the KVN and XML readers)
+//   internal: sk/env/nrlmsise00_coefficients.hpp  (the NRLMSISE-00 parameter tables, for the model code)
 //   internal: sk/io/detail/scenario_table.hpp  (the scenario reader on a parsed table, for campaigns; not installed)
 #pragma once
 
@@ -55,7 +56,9 @@
 #include "sk/env/gravity_harmonics.hpp"
 #include "sk/env/gravity_model.hpp"
 #include "sk/env/jpl_ephemeris.hpp"
+#include "sk/env/nrlmsise00.hpp"
 #include "sk/env/shadow.hpp"
+#include "sk/env/space_weather.hpp"
 
 // dynamics
 #include "sk/dynamics/thrust.hpp"
