@@ -60,7 +60,15 @@ void parse_force_model(StrictTable t, const std::string& base, sim::ForceModelCo
   const std::string shadow = t.choice("shadow", "conical", {"conical", "cylindrical", "none"});
   f.shadow = shadow == "conical" ? ShadowModel::Conical : shadow == "cylindrical" ? ShadowModel::Cylindrical : ShadowModel::None;
   for (const auto& p : t.strings("eop")) f.eop_files.push_back(detail::resolve_path(base, p));
-  f.atmosphere = t.choice("atmosphere", "none", {"none", "exponential", "harris-priester"});
+  // [msis, issue #16] NRLMSISE-00 needs its space-weather file, and only it takes one.
+  f.atmosphere = t.choice("atmosphere", "none", {"none", "exponential", "harris-priester", "nrlmsise00"});
+  if (f.atmosphere == "nrlmsise00") {
+    if (!t.has("space_weather"))
+      t.fail("atmosphere", "\"nrlmsise00\" needs space_weather = \"<CSSI SpaceWeather-All file>\"");
+    f.space_weather = detail::resolve_path(base, t.string("space_weather"));
+  } else if (t.has("space_weather")) {
+    t.fail("space_weather", "only for atmosphere = \"nrlmsise00\"");
+  }
   // Below 60 s the grid is pointless (the exact chain is then cheaper) and a year needs > 5e5 nodes.
   f.earth_rotation_node_spacing = t.bounded("earth_rotation_node_spacing_s", 21600.0, 0.0, 86400.0);
   if (f.earth_rotation_node_spacing != 0.0 && f.earth_rotation_node_spacing < 60.0)

@@ -257,7 +257,9 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
       EnvironmentSpan{scenario.epoch, out.end, begin, out.end + look_ahead + day, margin_before, margin_after});
 
   std::vector<Dynamics> nominal;
-  for (const auto& sat : scenario.satellites) nominal.push_back(make_dynamics(environment, sat.spacecraft));
+  // [msis, issue #16] The planners' dynamics see the space weather known on the first day only.
+  for (const auto& sat : scenario.satellites)
+    nominal.push_back(make_dynamics(environment, sat.spacecraft, 1.0, DynamicsRole::planning));
   const auto slots = detail::build_slot_environments(scenario, environment, nominal, begin, out.end + look_ahead, out.end);
 
   std::vector<SatelliteLoop> loop(n);

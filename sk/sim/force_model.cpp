@@ -7,6 +7,7 @@
 #include "sk/env/atmosphere.hpp"
 #include "sk/env/ephemeris.hpp"
 #include "sk/env/gravity.hpp"
+#include "sk/env/space_weather.hpp"
 
 namespace sk::sim {
 
@@ -90,10 +91,25 @@ ForceModelEnvironment build_force_model(const ForceModelConfig& f, const std::st
     // than the series or the Chebyshev records; error measured in test_ephemeris_cache.cpp.
     env.ephemeris = std::make_shared<const CachedSunMoonEphemeris>(raw, begin, end);
   }
+  // [msis, issue #16] NRLMSISE-00 and its space weather: the file must hold the whole
+  // run; refused now, naming the file's span, not mid-run.
+  if (f.atmosphere == "nrlmsise00") {
+    auto weather = std::make_shared<const SpaceWeatherTable>(SpaceWeatherTable::read(f.space_weather));
+    if (span.run_begin < weather->first_epoch() || span.run_end > weather->last_epoch())
+      throw InputError(source, 0, "force_model.space_weather",
+                       "the space weather file " + f.space_weather + " serves NRLMSISE-00 from " +
+                           weather->first_epoch().to_iso(TimeScale::UTC, 0) + " to " +
+                           weather->last_epoch().to_iso(TimeScale::UTC, 0) + " UTC, the run needs " +
+                           span.run_begin.to_iso(TimeScale::UTC, 0) + " to " + span.run_end.to_iso(TimeScale::UTC, 0));
+    env.nrlmsise00_truth = std::make_shared<const Nrlmsise00Atmosphere>(weather);
+    env.nrlmsise00_planning =
+        std::make_shared<const Nrlmsise00Atmosphere>(Nrlmsise00Atmosphere::frozen_at(weather, span.run_begin));
+  }
   return env;
 }
 
-Dynamics make_dynamics(const ForceModelEnvironment& env, const SpacecraftParameters& sc, double srp_scale) {
+Dynamics make_dynamics(const ForceModelEnvironment& env, const SpacecraftParameters& sc, double srp_scale,
+                       DynamicsRole role) {
   const ForceModelConfig& f = env.config;
   Dynamics d;
   d.reference_epoch = env.rotation->reference();
@@ -115,6 +131,13 @@ Dynamics make_dynamics(const ForceModelEnvironment& env, const SpacecraftParamet
     forces.density = [](const Epoch&, const Vec3d&, const Vec3d& r_itrf, const Vec3d&) { return exponential_density_at(r_itrf); };
   } else if (f.atmosphere == "harris-priester") {
     forces.density = [](const Epoch&, const Vec3d& r, const Vec3d&, const Vec3d& sun) { return harris_priester_density(r, sun); };
+  } else if (f.atmosphere == "nrlmsise00") {  // [msis, issue #16]
+    std::shared_ptr<const Nrlmsise00Atmosphere> model =
+        role == DynamicsRole::truth ? env.nrlmsise00_truth : env.nrlmsise00_planning;
+    if (!model) throw InternalError("make_dynamics: NRLMSISE-00 selected but not loaded by build_force_model");
+    forces.density = [model](const Epoch& t, const Vec3d&, const Vec3d& r_itrf, const Vec3d&) {
+      return model->density(t, r_itrf);
+    };
   }
   add_forces(d, forces);
   validate(d);

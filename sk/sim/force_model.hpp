@@ -11,6 +11,7 @@
 #include "sk/core/eop.hpp"
 #include "sk/core/epoch.hpp"
 #include "sk/dynamics/dynamics.hpp"
+#include "sk/env/nrlmsise00.hpp"
 #include "sk/sim/scenario.hpp"
 
 namespace sk::sim {
@@ -26,7 +27,16 @@ struct ForceModelEnvironment {
   std::shared_ptr<const EopTable> eop;                // null without EOP files
   std::shared_ptr<const EarthRotation> rotation;
   Epoch begin, end;
+  // [msis, issue #16] NRLMSISE-00 (atmosphere = "nrlmsise00"): the truth's, driven by the
+  // space-weather file day by day, and the planners', held at what was known on the run's first
+  // day (SpaceWeatherTable::planning_inputs: no future flux or ap reaches a prediction).
+  std::shared_ptr<const Nrlmsise00Atmosphere> nrlmsise00_truth;
+  std::shared_ptr<const Nrlmsise00Atmosphere> nrlmsise00_planning;
 };
+
+// [msis, issue #16] Which dynamics make_dynamics builds: the truth's or a planner's prediction
+// model (they differ only in the space weather NRLMSISE-00 sees).
+enum class DynamicsRole { truth, planning };
 
 // Which spans an environment serves.
 struct EnvironmentSpan {
@@ -48,7 +58,7 @@ ForceModelEnvironment build_force_model(const ForceModelConfig& config, const st
 // The equations of motion of one spacecraft; srp_scale multiplies C_R (the SRP modelling error of
 // de Bruijn 2017 §2.8; 1 for the planners' nominal model).
 Dynamics make_dynamics(const ForceModelEnvironment& environment, const SpacecraftParameters& spacecraft,
-                       double srp_scale = 1.0);
+                       double srp_scale = 1.0, DynamicsRole role = DynamicsRole::truth);
 
 // EOP values at t (zero without EOP; the nearest tabulated values outside the table, as the
 // rotation does).

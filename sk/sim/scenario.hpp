@@ -44,7 +44,9 @@ struct ForceModelConfig {
   bool srp = true;
   ShadowModel shadow = ShadowModel::Conical;
   std::vector<std::string> eop_files;  // resolved paths; empty = no EOP (UT1 = UTC, no polar motion)
-  std::string atmosphere = "none";     // "none", "exponential", "harris-priester"
+  std::string atmosphere = "none";     // "none", "exponential", "harris-priester", "nrlmsise00"
+  // [msis, issue #16] The CSSI space-weather file (resolved path) that drives NRLMSISE-00.
+  std::string space_weather;
   double earth_rotation_node_spacing = 21600.0;  // s, see sk/dynamics/earth_rotation.hpp
 };
 
