@@ -14,6 +14,7 @@
 //   internal: sk/sim/conjunction_pipeline.hpp  (the closed loop's screening and assessment of each plan)
 //   internal: sk/io/detail/toml_table.hpp  (the readers' strict TOML tables; not installed)
 //   internal: sk/io/cdm_detail.hpp  (the CDM keyword table shared by the KVN and XML readers)
+//   internal: sk/env/nrlmsise00_coefficients.hpp  (the NRLMSISE-00 parameter tables, for the model code)
 //   internal: sk/io/detail/scenario_table.hpp  (the scenario reader on a parsed table, for campaigns; not installed)
 #pragma once
 
@@ -56,7 +57,9 @@
 #include "sk/env/gravity_harmonics.hpp"
 #include "sk/env/gravity_model.hpp"
 #include "sk/env/jpl_ephemeris.hpp"
+#include "sk/env/nrlmsise00.hpp"
 #include "sk/env/shadow.hpp"
+#include "sk/env/space_weather.hpp"
 
 // dynamics
 #include "sk/dynamics/thrust.hpp"
