@@ -245,6 +245,7 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
   g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
   g.hard_body_radius = a.hard_body_radius_m;
   const ProjectedEncounter pe = project_encounter(g);
+  a.encounter = pe.encounter;  // report (issue #18)
   for (const auto& w : pe.warnings) a.warnings.push_back(w);
   a.miss_distance_m = pe.miss_distance;
   a.relative_speed_mps = pe.relative_speed;

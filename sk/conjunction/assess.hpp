@@ -63,6 +63,10 @@ struct Assessment {
   ShortTermCheck short_term;
   std::vector<std::string> warnings;
   std::vector<std::string> clamped;  // methods whose value fell outside [0, 1] and was clamped
+  // report (issue #18) — begin: the encounter-plane geometry the probabilities came from, for the
+  // report's plot of the miss vector, covariance ellipse and hard-body circle.
+  Encounter2D encounter;
+  // report (issue #18) — end
 };
 
 // The method names assess() takes, and the same as "foster, chan, …" for messages.
