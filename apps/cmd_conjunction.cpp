@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,7 +20,9 @@
 #include "sk/conjunction/assess.hpp"
 #include "sk/core/error.hpp"
 #include "sk/core/input_file.hpp"
+#include "sk/io/atomic_file.hpp"
 #include "sk/io/cdm.hpp"
+#include "sk/io/report.hpp"
 
 namespace sk::app {
 namespace {
@@ -32,6 +35,7 @@ struct AssessArgs {
   int chan_terms = 4;
   std::string samples = "100000";
   std::string seed = "20061992";
+  std::optional<std::string> report;  // report (issue #18): report.html of the assessed conjunctions
 };
 
 // "foster,chan": the names in order; an empty name (",", "foster,,chan") is refused.
@@ -121,6 +125,17 @@ int run_assess(const AssessArgs& args) {
   options.monte_carlo_samples = parse_count(args.samples, "--samples", 1, conjunction::max_monte_carlo_samples);
   options.monte_carlo_seed = parse_count(args.seed, "--seed", 0, std::numeric_limits<std::uint64_t>::max());
   conjunction::check_options(options);  // every option error before the first file
+  // report (issue #18) — begin: plotly.js read before the work, so that a missing python3-plotly
+  // stops the command first.
+  if (args.report) {
+    const std::filesystem::path page(*args.report), parent = page.has_parent_path() ? page.parent_path() : ".";
+    if (args.report->empty() || !page.has_filename() || !std::filesystem::is_directory(parent))
+      throw InputError("option --report '" + printable(*args.report, 200) +
+                       "': expected a file name in an existing directory");
+  }
+  const std::string plotly_js = args.report ? io::read_plotly_js() : std::string();
+  std::vector<conjunction::Assessment> assessed;
+  // report (issue #18) — end
 
   nlohmann::json all = nlohmann::json::array();
   int input_failures = 0, internal_failures = 0;
@@ -128,6 +143,7 @@ int run_assess(const AssessArgs& args) {
     try {
       const conjunction::Cdm cdm = io::read_cdm_file(file);
       const conjunction::Assessment a = conjunction::assess(cdm, options);
+      if (args.report) assessed.push_back(a);  // report (issue #18)
       if (args.json) {
         all.push_back(to_json(a));
       } else {
@@ -145,6 +161,12 @@ int run_assess(const AssessArgs& args) {
   // Every string went through printable() or was checked as UTF-8 by the reader; replace is a
   // last guard so that a JSON document is always printed.
   if (args.json) fmt::print("{}\n", all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+  // report (issue #18) — begin: the page of every conjunction assessed (none: no page).
+  if (args.report && !assessed.empty()) {
+    io::write_file_atomically(*args.report, io::conjunction_report_html(assessed, plotly_js));
+    fmt::print(stderr, "report written to {}\n", *args.report);
+  }
+  // report (issue #18) — end
   const int failures = input_failures + internal_failures;
   if (failures == 0) return exit_ok;
   if (internal_failures > 0) return exit_internal_error;
@@ -176,6 +198,9 @@ void register_conjunction(CLI::App& app) {
                      fmt::format("Monte Carlo samples, 1 to {}", conjunction::max_monte_carlo_samples))
       ->capture_default_str();
   assess->add_option("--seed", args->seed, "Monte Carlo seed, 0 to 2^64-1")->capture_default_str();
+  // report (issue #18)
+  assess->add_option("--report", args->report,
+                     "also write this HTML file: encounter plane and Pc by method per conjunction (offline)");
   assess->callback([args] {
     const int code = run_assess(*args);
     if (code != exit_ok) throw CLI::RuntimeError(code);

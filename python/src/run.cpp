@@ -180,8 +180,16 @@ void bind_run(py::module_& m) {
         return "Results('" + r.scenario_name + "', " + std::to_string(r.satellites.size()) + " satellite(s))";
       });
 
-  m.def("write_report", &io::write_report, py::arg("results_directory"), py::arg("plotly_js") = io::default_plotly_js_path,
-        "Writes report.html into a results directory (as `stationkeep report`) and returns its path.");
+  m.def(
+      "write_report",
+      [](const std::string& directory, const std::string& plotly_js, double safety_distance_km) {
+        io::ReportOptions options;
+        options.safety_distance_km = safety_distance_km;
+        return io::write_report(directory, plotly_js, options);
+      },
+      py::arg("results_directory"), py::arg("plotly_js") = io::default_plotly_js_path, py::arg("safety_distance_km") = 5.0,
+      "Writes report.html into a results directory of a run or a cam design (as `stationkeep report`) and returns "
+      "its path.");
   m.def(
       "run",
       [](const sim::Scenario& scenario, std::optional<std::uint64_t> seed, std::uint64_t run_index,
