@@ -12,6 +12,9 @@
 //   --volume R,T,N      semi-axes (ellipsoid) or half-widths (box) in m; --volume-shape
 //   --format kvn|xml    the CDMs' form; --hbr M writes the "HBR = M [m]" comment
 #include <fmt/core.h>
+#include <unistd.h>  // report (issue #18): isatty
+
+#include <iostream>
 
 #include <cctype>
 #include <charconv>
@@ -36,6 +39,7 @@
 #include "sk/io/cdm_screening.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/io/omm.hpp"
+#include "sk/io/results.hpp"  // report (issue #18): terminal_progress_bar
 #include "sk/io/results_directory.hpp"
 #include "sk/io/tle.hpp"
 
@@ -57,6 +61,7 @@ struct ScreenArgs {
   std::string coarse_step = "600";
   std::string fine_step = "20";
   std::string output;
+  bool quiet = false;  // report (issue #18): no progress bar
 };
 
 struct Loaded {
@@ -312,6 +317,8 @@ int run_screen(const ScreenArgs& args) {
   objects.reserve(catalogue.size());
   for (const Loaded& l : catalogue) objects.push_back(l.object);
 
+  // report (issue #18): the run's progress bar with its ETA, on a terminal only (as `stationkeep run`).
+  if (!args.quiet && isatty(STDERR_FILENO)) options.progress = io::terminal_progress_bar(std::cerr);
   const conjunction::ScreeningResult result = conjunction::screen(primary.object, objects, options);
 
   std::string csv =
@@ -410,6 +417,7 @@ void register_conjunction_screen(CLI::App& conjunction) {
   screen->add_option("--format", args->format, "CDM form: kvn or xml")->capture_default_str();
   screen->add_option("--hbr", args->hbr_m, "combined hard-body radius in m, written as the HBR comment");
   screen->add_option("-o,--output", args->output, "results directory (written whole or not at all)")->required();
+  screen->add_flag("-q,--quiet", args->quiet, "No progress bar");  // report (issue #18)
   screen->callback([args] {
     const int code = run_screen(*args);
     if (code != exit_ok) throw CLI::RuntimeError(code);

@@ -142,7 +142,10 @@ ScreeningResult screen(const ScreeningObject& primary, const std::vector<Screeni
     const ScreeningObject& obj = catalogue[i];
     if (!obj.trajectory) throw InputError("screening: catalogue object " + obj.name + " has no trajectory");
     const auto [s_lo, s_hi] = obj.trajectory->radius_bounds(o.start, o.end);
-    if (o.apogee_perigee_filter && (std::max(p_lo, s_lo) - std::min(p_hi, s_hi) > d)) continue;
+    if (o.apogee_perigee_filter && (std::max(p_lo, s_lo) - std::min(p_hi, s_hi) > d)) {
+      if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(catalogue.size()));  // report (issue #18)
+      continue;
+    }
     ++stats.passed_apogee_perigee;
     const double mu = constants::gm_earth;
     const double a_bound = 1.01 * (mu / std::pow(clip_radius(p_lo), 2) + mu / std::pow(clip_radius(s_lo), 2));
@@ -157,6 +160,7 @@ ScreeningResult screen(const ScreeningObject& primary, const std::vector<Screeni
       previous = next;
     }
     if (pair.candidates) ++stats.pairs_with_candidates;
+    if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(catalogue.size()));  // report (issue #18)
   }
   std::sort(result.events.begin(), result.events.end(),
             [](const CloseApproach& a, const CloseApproach& b) { return a.tca < b.tca; });

@@ -25,6 +25,8 @@
 // ephemeris break the speed bound within one interval; the fine step bounds what is missed then.
 #pragma once
 
+#include <functional>
+
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -62,6 +64,8 @@ struct ScreeningOptions {
   double fine_step_s = 20.0;
   double tca_tolerance_s = 1e-6;
   bool apogee_perigee_filter = true;
+  // report (issue #18): called with the fraction of the catalogue screened (0 … 1), for a progress bar.
+  std::function<void(double)> progress;
 };
 
 struct CloseApproach {

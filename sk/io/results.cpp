@@ -1,6 +1,7 @@
 #include "sk/io/results.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -260,16 +261,30 @@ std::string summary_table(const sim::RunResults& r) {
 
 std::function<void(double)> terminal_progress_bar(std::ostream& out) {
   auto last = std::make_shared<int>(-1);
-  return [&out, last](double fraction) {
+  // report (issue #18) — begin: an ETA from the elapsed wall time and the fraction done (shown from
+  // 1 % on, when the rate means something).
+  const auto started = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  return [&out, last, started](double fraction) {
     const int percent = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 100.0));
     if (percent == *last) return;
     *last = percent;
     const int filled = percent * 40 / 100;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - *started).count();
+    auto clock = [](double s) {
+      const long t = std::lround(s);
+      return t >= 3600 ? fmt::format("{}h{:02d}m", t / 3600, static_cast<int>(t % 3600 / 60))
+                       : fmt::format("{}m{:02d}s", t / 60, static_cast<int>(t % 60));
+    };
+    std::string eta;
+    if (percent >= 1 && percent < 100) eta = "  ETA " + clock(elapsed * (1.0 - fraction) / fraction);
+    else if (percent == 100) eta = "  " + clock(elapsed);
     out << '\r' << '[' << std::string(static_cast<std::size_t>(filled), '#')
-        << std::string(static_cast<std::size_t>(40 - filled), '-') << "] " << fmt::format("{:3d} %", percent);
+        << std::string(static_cast<std::size_t>(40 - filled), '-') << "] " << fmt::format("{:3d} %", percent) << eta
+        << "\033[K";
     if (percent == 100) out << '\n';
     out.flush();
   };
+  // report (issue #18) — end
 }
 
 }  // namespace sk::io
