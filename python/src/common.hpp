@@ -41,5 +41,6 @@ void bind_scenario(py::module_& m);
 void bind_run(py::module_& m);
 void bind_ccsds(py::module_& m);
 void bind_da(py::module_& m);
+void bind_planners(py::module_& m);
 
 }  // namespace sk::python

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   sk::python::bind_run(m);
   sk::python::bind_ccsds(m);
   sk::python::bind_da(m);
+  sk::python::bind_planners(m);
 }

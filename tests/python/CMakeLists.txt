@@ -4,6 +4,7 @@
 add_executable(python_reference_values reference_values.cpp)
 sk_all_modules(python_reference_modules)
 target_link_libraries(python_reference_values PRIVATE ${python_reference_modules} nlohmann_json::nlohmann_json)
+target_compile_definitions(python_reference_values PRIVATE SK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(sk_python_test_env
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python"

@@ -12,6 +12,7 @@
 #include "sk/core/frames.hpp"
 #include "sk/da/da.hpp"
 #include "sk/da/map.hpp"
+#include "sk/io/collocation_design.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/orbit/equinoctial.hpp"
 #include "sk/orbit/keplerian.hpp"
@@ -157,6 +158,15 @@ int main(int argc, char** argv) {
                  {"coefficients", coefficients(f)}, {"value", da::evaluate(f, dx)},
                  {"deriv0", coefficients(da::deriv(f, 0))}, {"integ1", coefficients(da::integ(f, 1))},
                  {"coefficient_2_1", f.coefficient(std::vector<int>{2, 1})}};
+  }
+  // Collocation design check (de Bruijn 2017 §3.7 Option 1), as collocation_design_check() calls it.
+  {
+    const std::string path = std::string(SK_SOURCE_DIR) + "/examples/collocation-option-1.toml";
+    json checks = json::array();
+    for (const auto& c : sk::collocation::check_design(sk::io::read_collocation_design(path)))
+      checks.push_back({{"constraint", c.constraint}, {"value", c.value}, {"limit", c.limit}, {"margin", c.margin},
+                        {"unit", c.unit}, {"met", c.met()}});
+    out["collocation_design"] = {{"path", path}, {"checks", checks}};
   }
   std::cout << out.dump(1) << "\n";
   return 0;

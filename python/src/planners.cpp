@@ -1,0 +1,266 @@
+// The command-line tool's computations as Python calls (issue #18), each the same sequence of
+// library calls as its command, with NumPy arrays out:
+//   propagate(scenario, tle=, omm=)   `stationkeep propagate` (apps/cmd_propagate.cpp): the scenario's
+//                                     satellites propagated ballistically with its force model and
+//                                     integrator, optionally from an SGP4 element set;
+//   cam_design(cdm, ...)              `stationkeep cam design` (apps/cmd_cam.cpp): the Dani 2022
+//                                     energy-optimal avoidance manoeuvre over a (Δθ1, Δθ2) grid;
+//   collocation_design_check(path)    `stationkeep collocation design` (de Bruijn 2017 §3.6 step 7).
+// The GIL is released while they compute.
+#include <cmath>
+#include <optional>
+#include <variant>
+
+#include "common.hpp"
+#include "sk/cam/grid.hpp"
+#include "sk/cam/problem.hpp"
+#include "sk/cam/ptpm.hpp"
+#include "sk/collocation/design_check.hpp"
+#include "sk/conjunction/assess.hpp"
+#include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
+#include "sk/core/frames.hpp"
+#include "sk/io/collocation_design.hpp"
+#include "sk/io/omm.hpp"
+#include "sk/io/tle.hpp"
+#include "sk/propagate/propagator.hpp"
+#include "sk/propagate/sgp4.hpp"
+#include "sk/sim/force_model.hpp"
+#include "sk/sim/initial_state.hpp"
+#include "sk/sim/scenario.hpp"
+
+namespace sk::python {
+
+using namespace pybind11::literals;
+
+namespace {
+
+py::array_t<double> column(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  for (std::size_t k = 0; k < v.size(); ++k) a.mutable_at(static_cast<py::ssize_t>(k)) = v[k];
+  return a;
+}
+
+// The element set of a TLE or OMM file: the only one, or the one with catalogue number `object`
+// (as `stationkeep propagate --tle/--omm [--tle-object]`).
+TleElements chosen_elements(const std::string& tle, const std::string& omm, int object) {
+  const std::string& file = tle.empty() ? omm : tle;
+  std::vector<TleElements> sets;
+  if (!tle.empty()) {
+    sets = io::read_tle_file(tle);
+  } else {
+    for (auto& m : io::read_omm_file(omm)) sets.push_back(std::move(m.elements));
+  }
+  if (object < 0) {
+    if (sets.size() != 1)
+      throw InputError(file, 0, "", "the file holds " + std::to_string(sets.size()) + " element sets: choose one with tle_object");
+    return sets.front();
+  }
+  for (const auto& t : sets)
+    if (t.catalog_number == object) return t;
+  throw InputError(file, 0, "", "no element set of object " + std::to_string(object) + " in the file");
+}
+
+struct Propagated {
+  std::string name;
+  propagate::PropagationResult result;
+  std::vector<double> longitude, latitude, radius;  // deg, deg, m (ITRF with the scenario's EOP)
+};
+
+std::vector<Propagated> propagate_scenario(const sim::Scenario& scenario, const std::string& tle, const std::string& omm,
+                                           int tle_object) {
+  const sim::ForceModelEnvironment env =
+      sim::build_force_model(scenario.force_model, scenario.source, scenario.epoch, scenario.end());
+  std::optional<propagate::Sgp4> sgp4;
+  if (!tle.empty() && !omm.empty()) throw InputError("give tle or omm, not both");
+  if (!tle.empty() || !omm.empty()) {
+    if (scenario.satellites.size() != 1)
+      throw InputError(tle.empty() ? omm : tle, 0, "",
+                       "tle/omm set the initial state of one satellite; the scenario has " +
+                           std::to_string(scenario.satellites.size()));
+    sgp4.emplace(chosen_elements(tle, omm, tle_object));
+  }
+  std::vector<Propagated> all;
+  for (const auto& sat : scenario.satellites) {
+    std::optional<geo::SlotPlanningEnvironment> slot;
+    if (sat.slot) {
+      slot.emplace();
+      slot->slot = scenario.slots[*sat.slot].slot;
+      slot->frame = std::make_shared<const geo::SlotFrame>(env.rotation, slot->slot.longitude);
+    }
+    if (!sgp4 && sat.initial_state.kind == sim::InitialState::Kind::synchronous && sat.initial_state.mean)
+      throw InputError(scenario.source, 0, "initial_state.elements",
+                       "mean initial elements need the planners' slot-centre tables: use run()");
+    propagate::PropagationRequest req;
+    req.start = scenario.epoch;
+    req.end = scenario.end();
+    req.output_step = scenario.output.ephemeris_step;
+    req.initial_state = sgp4 ? sgp4->state_gcrf(scenario.epoch, sim::eop_at(env, scenario.epoch))
+                             : sim::initial_state_gcrf(sat, scenario.epoch, env, slot ? &*slot : nullptr);
+    req.initial_mass = sat.spacecraft.mass;
+    Propagated p{sat.name, propagate::propagate(sim::make_dynamics(env, sat.spacecraft), scenario.truth_integrator, req), {}, {}, {}};
+    for (const auto& s : p.result.samples) {
+      const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, s.epoch, sim::eop_at(env, s.epoch));
+      const Vec3d r = rot.rotation * s.state.head<3>();
+      p.longitude.push_back(std::atan2(r.y(), r.x()) / constants::deg);
+      p.latitude.push_back(std::asin(r.z() / r.norm()) / constants::deg);
+      p.radius.push_back(r.norm());
+    }
+    all.push_back(std::move(p));
+  }
+  return all;
+}
+
+// Inertial states at TCA in SI, as `stationkeep cam design` builds them (an Earth-fixed frame made
+// inertial by adding ω⊕×r).
+conjunction::ConjunctionGeometry geometry_of(const conjunction::Cdm& cdm, double hbr_m) {
+  conjunction::ConjunctionGeometry g;
+  Vec6d x[2];
+  for (int n = 0; n < 2; ++n) {
+    x[n] = cdm.objects[n].state_km * 1e3;
+    if (conjunction::is_earth_fixed_frame(cdm.objects[n].ref_frame()))
+      x[n].tail<3>() += Vec3d(0.0, 0.0, constants::earth_rotation_rate).cross(Vec3d(x[n].head<3>()));
+  }
+  g.r_primary = x[0].head<3>();
+  g.v_primary = x[0].tail<3>();
+  g.r_secondary = x[1].head<3>();
+  g.v_secondary = x[1].tail<3>();
+  g.covariance_primary_rtn = cdm.objects[0].covariance_rtn.topLeftCorner<3, 3>();
+  g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
+  g.hard_body_radius = hbr_m;
+  return g;
+}
+
+std::vector<double> spans(const std::vector<double>& revolutions, const char* what) {
+  if (revolutions.empty() || revolutions.size() > 200) throw InputError(std::string(what) + ": 1 to 200 spans");
+  std::vector<double> out;
+  for (double r : revolutions) {
+    if (!(r > 0.0 && r <= 20.0)) throw InputError(std::string(what) + ": each span in (0, 20] revolutions");
+    out.push_back(r * constants::two_pi);
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_planners(py::module_& m) {
+  m.def(
+      "propagate",
+      [](const sim::Scenario& scenario, const std::string& tle, const std::string& omm, int tle_object) {
+        std::vector<Propagated> all;
+        {
+          py::gil_scoped_release release;
+          all = propagate_scenario(scenario, tle, omm, tle_object);
+        }
+        py::list out;
+        for (const auto& p : all) {
+          std::vector<Epoch> epochs;
+          std::vector<Vec6d> states;
+          std::vector<double> t;
+          for (const auto& s : p.result.samples) {
+            epochs.push_back(s.epoch);
+            states.push_back(s.state);
+            t.push_back(s.epoch - scenario.epoch);
+          }
+          py::dict d;
+          d["name"] = p.name;
+          d["epochs"] = epochs;
+          d["epoch"] = datetime64_array(epochs);
+          d["t"] = column(t);
+          d["state_gcrf"] = array_from_states(states);
+          d["longitude_deg"] = column(p.longitude);
+          d["latitude_deg"] = column(p.latitude);
+          d["radius_m"] = column(p.radius);
+          d["steps"] = p.result.steps;
+          d["evaluations"] = p.result.evaluations;
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("scenario"), py::arg("tle") = "", py::arg("omm") = "", py::arg("tle_object") = -1,
+      "The scenario's satellites propagated ballistically (planners not run) with its force model and "
+      "integrator, sampled every output.ephemeris_step, as `stationkeep propagate`: one dict per satellite with "
+      "epochs, epoch (datetime64), t (s), state_gcrf ((n, 6), m and m/s), longitude_deg, latitude_deg and radius_m "
+      "(ITRF), steps, evaluations. tle/omm: a file whose SGP4 state at the scenario epoch replaces the initial state.");
+
+  m.def(
+      "cam_design",
+      [](const conjunction::Cdm& cdm, const std::string& method, double pc_limit, const std::vector<double>& dtheta1,
+         const std::vector<double>& dtheta2, int linearisations, std::optional<double> hbr_m) {
+        if (method != "ptpm" && method != "ptom") throw InputError("method '" + method + "': choose ptpm or ptom");
+        if (!(pc_limit > 0.0 && pc_limit < 1.0)) throw InputError("pc_limit: a probability in (0, 1)");
+        if (linearisations < 1 || linearisations > 10) throw InputError("linearisations: a whole number 1 to 10");
+        cam::GridOptions options;
+        options.method = method;
+        options.ptpm.linearisations = linearisations;
+        options.dtheta1 = spans(dtheta1, "dtheta1");
+        options.dtheta2 = spans(dtheta2, "dtheta2");
+        conjunction::AssessmentOptions ao;
+        ao.methods = {"foster", "chan"};
+        if (hbr_m) ao.hard_body_radius_m = *hbr_m;
+        cam::GridResult grid;
+        conjunction::Assessment before;
+        cam::CamProblem problem;
+        {
+          py::gil_scoped_release release;
+          before = conjunction::assess(cdm, ao);
+          problem = cam::make_problem(geometry_of(cdm, before.hard_body_radius_m), pc_limit);
+          if (problem.smd_before >= problem.smd_target)
+            throw InputError(cdm.source, 0, "COLLISION_PROBABILITY", "no manoeuvre needed: the squared Mahalanobis "
+                                                                     "distance is already above the limit's");
+          grid = cam::run_grid(problem, options);
+        }
+        if (grid.best < 0) throw NumericalError("cam design: no grid point met the constraint");
+        std::vector<double> d1, d2, dv, smd, met;
+        for (const auto& p : grid.points) {
+          d1.push_back(p.timing.dtheta1 / constants::deg);
+          d2.push_back(p.timing.dtheta2 / constants::deg);
+          dv.push_back(p.dv_mps);
+          smd.push_back(p.smd_tca);
+          met.push_back(p.constraint_met ? 1.0 : 0.0);
+        }
+        const cam::EnergyOptimalSolution& best = grid.points[static_cast<std::size_t>(grid.best)];
+        py::dict out;
+        out["method"] = best.method;
+        out["smd_before"] = problem.smd_before;
+        out["smd_target"] = problem.smd_target;
+        out["pc_before"] = before.pc.at("chan");
+        out["dv_total_mps"] = best.dv_mps;
+        out["dtheta1_deg"] = best.timing.dtheta1 / constants::deg;
+        out["dtheta2_deg"] = best.timing.dtheta2 / constants::deg;
+        out["t1_s"] = best.timing.t1_s;
+        out["t2_s"] = best.timing.t2_s;
+        out["state_tca"] = array_from_states({best.state_tca}, true);
+        out["grid"] = py::dict("dtheta1_deg"_a = column(d1), "dtheta2_deg"_a = column(d2), "dv_mps"_a = column(dv),
+                               "smd_tca"_a = column(smd), "constraint_met"_a = column(met));
+        return out;
+      },
+      py::arg("cdm"), py::arg("method") = "ptpm", py::arg("pc_limit") = 1e-6,
+      py::arg("dtheta1") = std::vector<double>{0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0},
+      py::arg("dtheta2") = std::vector<double>{0.25, 0.5, 0.75, 1.0}, py::arg("linearisations") = 1,
+      py::arg("hbr_m") = py::none(),
+      "The low-thrust avoidance manoeuvre of Dani 2022 (energy-optimal PTPM or PTOM) for a CDM over the grid of "
+      "start spans dtheta1 before and return spans dtheta2 after TCA (revolutions), as `stationkeep cam design`: "
+      "the least-Δv point that meets the Pc limit (Chan, m = 3), and the grid as arrays.");
+
+  m.def(
+      "collocation_design_check",
+      [](const std::string& path) {
+        const collocation::CollocationDesign design = io::read_collocation_design(path);
+        std::vector<collocation::DesignCheck> checks;
+        {
+          py::gil_scoped_release release;
+          checks = collocation::check_design(design);
+        }
+        py::list out;
+        for (const auto& c : checks)
+          out.append(py::dict("constraint"_a = c.constraint, "value"_a = c.value, "limit"_a = c.limit, "margin"_a = c.margin,
+                              "unit"_a = c.unit, "met"_a = c.met()));
+        return out;
+      },
+      py::arg("path"),
+      "The collocation design file checked against de Bruijn 2017 Table 3.1 C1–C4 (§3.6 step 7), as `stationkeep "
+      "collocation design`: one dict per constraint (value, limit, margin in SI: rad or m; met).");
+}
+
+}  // namespace sk::python
