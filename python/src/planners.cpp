@@ -5,7 +5,8 @@
 //                                     integrator, optionally from an SGP4 element set;
 //   cam_design(cdm, ...)              `stationkeep cam design` (apps/cmd_cam.cpp): the Dani 2022
 //                                     energy-optimal avoidance manoeuvre over a (Δθ1, Δθ2) grid;
-//   collocation_design_check(path)    `stationkeep collocation design` (de Bruijn 2017 §3.6 step 7).
+//   collocation_design_check(path)    `stationkeep collocation design` (de Bruijn 2017 §3.6 step 7);
+//   screen(primary_tle, catalogue)    `stationkeep conjunction screen` of TLE element sets (SGP4).
 // The GIL is released while they compute.
 #include <cmath>
 #include <optional>
@@ -17,6 +18,8 @@
 #include "sk/cam/ptpm.hpp"
 #include "sk/collocation/design_check.hpp"
 #include "sk/conjunction/assess.hpp"
+#include "sk/conjunction/screening.hpp"
+#include "sk/conjunction/trajectory.hpp"
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
@@ -141,9 +144,92 @@ std::vector<double> spans(const std::vector<double>& revolutions, const char* wh
   return out;
 }
 
+// The element sets of TLE files as screening objects over [start, end], as `conjunction screen`
+// loads them (SGP4 with one TEME → GCRF rotation table for the span).
+std::vector<conjunction::ScreeningObject> sgp4_objects(const std::vector<std::string>& files,
+                                                       const std::shared_ptr<const conjunction::TemeToGcrf>& rotation,
+                                                       const Epoch& start, const Epoch& end) {
+  std::vector<conjunction::ScreeningObject> out;
+  for (const auto& file : files)
+    for (const TleElements& e : io::read_tle_file(file)) {
+      conjunction::ScreeningObject o;
+      o.name = e.name;
+      o.id = std::to_string(e.catalog_number);
+      o.trajectory = std::make_shared<conjunction::Sgp4Trajectory>(e, rotation, start, end);
+      out.push_back(std::move(o));
+    }
+  return out;
+}
+
 }  // namespace
 
 void bind_planners(py::module_& m) {
+  m.def(
+      "screen",
+      [](const std::string& primary_tle, const std::vector<std::string>& catalogue_tles, const Epoch& start,
+         const Epoch& end, const std::string& primary_object, const std::vector<double>& volume_m,
+         const std::string& volume_shape, double coarse_step_s, double fine_step_s) {
+        conjunction::ScreeningOptions options;
+        if (volume_m.size() != 3) throw InputError("volume_m: three sizes R, T, N in m");
+        if (volume_shape != "ellipsoid" && volume_shape != "box") throw InputError("volume_shape: ellipsoid or box");
+        options.volume.shape = volume_shape == "box" ? conjunction::VolumeShape::box : conjunction::VolumeShape::ellipsoid;
+        options.volume.radial_m = volume_m[0];
+        options.volume.in_track_m = volume_m[1];
+        options.volume.cross_track_m = volume_m[2];
+        options.coarse_step_s = coarse_step_s;
+        options.fine_step_s = fine_step_s;
+        options.start = start;
+        options.end = end;
+        conjunction::check_screening_options(options);
+        const auto rotation = std::make_shared<const conjunction::TemeToGcrf>(start, end);
+        std::vector<conjunction::ScreeningObject> primaries = sgp4_objects({primary_tle}, rotation, start, end);
+        const conjunction::ScreeningObject* primary = nullptr;
+        for (const auto& o : primaries)
+          if (primary_object.empty() ? primaries.size() == 1 : (o.name == primary_object || o.id == primary_object)) primary = &o;
+        if (!primary)
+          throw InputError(primary_tle, 0, "", primary_object.empty() ? "several element sets: choose one with primary_object"
+                                                                      : "no object '" + primary_object + "' in the file");
+        std::vector<conjunction::ScreeningObject> catalogue;
+        for (auto& o : sgp4_objects(catalogue_tles, rotation, start, end))
+          if (!(o.name == primary->name && o.id == primary->id)) catalogue.push_back(std::move(o));
+        conjunction::ScreeningResult result;
+        {
+          py::gil_scoped_release release;
+          result = conjunction::screen(*primary, catalogue, options);
+        }
+        std::vector<Epoch> tca;
+        std::vector<double> miss, speed;
+        std::vector<Vec6d> primary_states, secondary_states;
+        py::list names, ids;
+        py::array_t<double> rtn({static_cast<py::ssize_t>(result.events.size()), py::ssize_t(3)});
+        auto w = rtn.mutable_unchecked<2>();
+        for (std::size_t k = 0; k < result.events.size(); ++k) {
+          const auto& e = result.events[k];
+          tca.push_back(e.tca);
+          miss.push_back(e.miss_distance_m);
+          speed.push_back(e.relative_speed_mps);
+          primary_states.push_back(e.primary_state);
+          secondary_states.push_back(e.secondary_state);
+          names.append(catalogue[e.secondary].name);
+          ids.append(catalogue[e.secondary].id);
+          for (int i = 0; i < 3; ++i) w(static_cast<py::ssize_t>(k), i) = e.miss_rtn_m(i);
+        }
+        const auto& st = result.statistics;
+        return py::dict("tca"_a = tca, "tca_datetime64"_a = datetime64_array(tca), "secondary_name"_a = names,
+                        "secondary_id"_a = ids, "miss_distance_m"_a = column(miss), "relative_speed_mps"_a = column(speed),
+                        "miss_rtn_m"_a = rtn, "primary_state_gcrf"_a = array_from_states(primary_states),
+                        "secondary_state_gcrf"_a = array_from_states(secondary_states),
+                        "statistics"_a = py::dict("objects"_a = st.objects, "passed_apogee_perigee"_a = st.passed_apogee_perigee,
+                                                  "pairs_with_candidates"_a = st.pairs_with_candidates));
+      },
+      py::arg("primary_tle"), py::arg("catalogue_tles"), py::arg("start"), py::arg("end"), py::arg("primary_object") = "",
+      py::arg("volume_m") = std::vector<double>{2000.0, 25000.0, 25000.0}, py::arg("volume_shape") = "ellipsoid",
+      py::arg("coarse_step_s") = 600.0, py::arg("fine_step_s") = 20.0,
+      "Close approaches of a primary element set with the catalogue's (TLE files, SGP4) over [start, end] inside the "
+      "screening volume (R, T, N semi-axes or half-widths in m), as `stationkeep conjunction screen`: arrays by TCA "
+      "(miss distance, relative speed, miss in the primary's RTN, both GCRF states) and the filters' counts. An object "
+      "equal to the primary (name and number) is left out of the catalogue.");
+
   m.def(
       "propagate",
       [](const sim::Scenario& scenario, const std::string& tle, const std::string& omm, int tle_object) {

@@ -437,6 +437,9 @@ void add_run_report(const std::string& dir, const json& summary, const ReportOpt
       scenario ? "; the box, the windows and the sensors from the scenario " + html_escape(scenario->source)
                : std::string("; the run's scenario cannot be read, so the box, the windows and the sensors are not drawn"));
 
+  // A fleet's pair distances and sensor angles first: the overview before each satellite's plots.
+  if (summary["satellites"].size() > 1) add_fleet_plots(dir, summary, scenario, options, page);
+
   static const std::vector<std::vector<std::string>> none;
   std::map<std::string, std::map<std::string, std::array<double, 4>>> ei_by_epoch;  // satellite → epoch → ex ey ix iy
   for (const auto& sat : summary["satellites"]) {
@@ -587,7 +590,6 @@ void add_run_report(const std::string& dir, const json& summary, const ReportOpt
     page.body += "</section>\n";
   }
 
-  if (summary["satellites"].size() > 1) add_fleet_plots(dir, summary, scenario, options, page);
 }
 
 // ---- avoidance designs (`stationkeep cam design`) ---------------------------------------------------

@@ -100,3 +100,25 @@ def test_collocation_design_check_is_the_cpp_and_cli_check(reference, cli, sourc
         scale = 1e-3 if c["unit"] == "km" else 1e3  # the table prints km and mrad
         assert value == pytest.approx(c["value"] * scale, abs=0.5e-4)
         assert margin == pytest.approx(c["margin"] * scale, abs=0.5e-4)
+
+
+def test_screen_is_the_cli_screen(tmp_path, cli):
+    catalogue = tmp_path / "leo.tle"
+    subprocess.run([cli, "conjunction", "synthetic", "--leo", "1500", "-o", str(catalogue)], check=True, capture_output=True)
+    subprocess.run([cli, "conjunction", "screen", "--primary", str(catalogue), "--primary-object", "80003", "--catalogue",
+                    str(catalogue), "--span", "2026-12-16T00:00:00/2d", "-o", str(tmp_path / "screen")], check=True,
+                   capture_output=True)
+    events = rows(tmp_path / "screen" / "conjunctions.csv")
+    start = sk.Epoch("2026-12-16T00:00:00")
+    mine = sk.screen(str(catalogue), [str(catalogue)], start, start + 2 * 86400.0, primary_object="80003")
+    assert len(events) == len(mine["miss_distance_m"]) > 0
+    assert mine["statistics"]["objects"] == 1499
+    assert [e["secondary_id"] for e in events] == mine["secondary_id"]
+    assert [e["tca_utc"] for e in events] == [t.to_iso("UTC", 6) for t in mine["tca"]]
+    # conjunctions.csv prints 6 decimals (µm, µm/s).
+    assert np.max(np.abs(mine["miss_distance_m"] - [float(e["miss_distance_m"]) for e in events])) <= 0.5e-6 + 1e-9
+    assert np.max(np.abs(mine["relative_speed_mps"] - [float(e["relative_speed_mps"]) for e in events])) <= 0.5e-6 + 1e-9
+    rtn = np.array([[float(e["miss_r_m"]), float(e["miss_t_m"]), float(e["miss_n_m"])] for e in events])
+    assert np.max(np.abs(mine["miss_rtn_m"] - rtn)) <= 0.5e-6 + 1e-9
+    with pytest.raises(sk.InputError, match="no object 'nope'"):
+        sk.screen(str(catalogue), [str(catalogue)], start, start + 86400.0, primary_object="nope")

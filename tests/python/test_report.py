@@ -217,7 +217,7 @@ def test_run_report_plots_the_csv_numbers(run_report, tmp_path):
 @needs_chromium
 def test_fleet_report_pair_distances_and_sensor_angles(fleet_report, tmp_path):
     out, scenario = fleet_report
-    console, plots = rendered(out / "report.html", tmp_path, tmp_path / "fleet.png", height=9000)
+    console, plots = rendered(out / "report.html", tmp_path, tmp_path / "fleet.png", height=1900)  # the fleet section
     names = [s["name"] for s in scenario["satellite"]]
     per_sat = [f"{k}-{i}" for i in range(4) for k in ["box", "dv", "ontime", "e", "i"]]
     followers = [f"relative-{i}" for i in range(1, 4)]
