@@ -86,6 +86,17 @@ nlohmann::json to_json(const conjunction::Assessment& a) {
                        {"lower_95", a.monte_carlo->lower}, {"upper_95", a.monte_carlo->upper},
                        {"window_s", a.monte_carlo->window_s}};
   }
+  if (a.hall3d) {
+    j["hall3d"] = {{"nc", a.hall3d->nc},
+                   {"pc_poisson", a.hall3d->pc_poisson},
+                   {"start_s", a.hall3d->start_s},
+                   {"end_s", a.hall3d->end_s},
+                   {"linear_bounds_s", {a.hall3d->coppola_start_s, a.hall3d->coppola_end_s}},
+                   {"orbital_period_s", a.hall3d->orbital_period_s},
+                   {"span_limited_by_period", a.hall3d->span_limited_by_period},
+                   {"converged", a.hall3d->converged},
+                   {"rate_evaluations", a.hall3d->rate_evaluations}};
+  }
   if (a.cdm_pc) j["cdm_pc"] = {{"value", *a.cdm_pc}, {"method", a.cdm_pc_method}};
   j["short_term"] = {{"holds", a.short_term.holds},
                      {"encounter_duration_s", a.short_term.encounter_duration_s},
@@ -108,6 +119,10 @@ void print_table(const conjunction::Assessment& a) {
   if (a.monte_carlo) {
     fmt::print("  Monte Carlo 95 %     [{:.6e}, {:.6e}] ({} of {} samples)\n", a.monte_carlo->lower,
                a.monte_carlo->upper, a.monte_carlo->hits, a.monte_carlo->samples);
+  }
+  if (a.hall3d) {
+    fmt::print("  Hall 3D Nc           {:.6e} over [{:.6g}, {:.6g}] s about TCA ({} rate evaluations)\n", a.hall3d->nc,
+               a.hall3d->start_s, a.hall3d->end_s, a.hall3d->rate_evaluations);
   }
   if (a.cdm_pc) fmt::print("  Pc in message        {:.6e} ({})\n", *a.cdm_pc, shown(a.cdm_pc_method));
   for (const auto& w : a.warnings) fmt::print("  warning: {}\n", printable(w, 1000));
@@ -167,7 +182,7 @@ void register_conjunction(CLI::App& app) {
   assess->add_flag("--json", args->json, "one JSON object per conjunction");
   assess->add_option("--method", args->methods,
                      "comma-separated: foster, chan, alfano, alfano_strips, patera, alfriend, max, max_scaled, "
-                     "coppola3d, montecarlo")
+                     "coppola3d, montecarlo, hall3d")
       ->capture_default_str();
   assess->add_option("--hbr", args->hbr_m, "combined hard-body radius in m, above 0 and at most 10000 (overrides the message)");
   assess->add_option("--chan-terms", args->chan_terms, "terms of Chan's series, 1 to 1000 (Dani 2022: 4)")

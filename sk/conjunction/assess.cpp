@@ -40,11 +40,14 @@ std::string method_of_message(const std::string& cdm_method) {
   if (m.rfind("PATERA", 0) == 0) return "patera";
   if (m.rfind("ALFRIEND", 0) == 0) return "alfriend";
   if (m.rfind("MAX", 0) == 0) return "max";
+  if (m.rfind("HALL", 0) == 0) return "hall3d";
   if (m.rfind("MONTE", 0) == 0 || m.rfind("MC", 0) == 0) return "montecarlo";
   return "";
 }
 
-ObjectState object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings) {
+}  // namespace
+
+ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings) {
   const CdmObject& o = cdm.objects[n];
   const std::string who = n == 0 ? "OBJECT1" : "OBJECT2";
   if (!o.state_km.allFinite()) throw InputError(cdm.source, o.line, "X", who + " state vector contains NaN");
@@ -77,11 +80,11 @@ ObjectState object_state(const Cdm& cdm, int n, std::vector<std::string>& warnin
   return s;
 }
 
-}  // namespace
 
 const std::vector<std::string>& known_methods() {
   static const std::vector<std::string> m = {"foster", "chan",       "alfano",    "alfano_strips", "patera",
-                                             "alfriend", "max",      "max_scaled", "coppola3d",    "montecarlo"};
+                                             "alfriend", "max",      "max_scaled", "coppola3d",    "montecarlo",
+                                             "hall3d"};
   return m;
 }
 
@@ -223,8 +226,8 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
                      fmt::format("hard-body radius {} m: it must be positive and at most {:g} m", a.hard_body_radius_m,
                                  max_hard_body_radius_m));
   }
-  const ObjectState p = object_state(cdm, 0, a.warnings);
-  const ObjectState s = object_state(cdm, 1, a.warnings);
+  const ObjectState p = cdm_object_state(cdm, 0, a.warnings);
+  const ObjectState s = cdm_object_state(cdm, 1, a.warnings);
   // The encounter frame is built on the relative velocity; without one there is no encounter.
   if ((p.state.tail<3>() - s.state.tail<3>()).norm() < 1e-6) {
     throw InputError(cdm.source, cdm.objects[1].line, "X_DOT",
@@ -298,6 +301,15 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       a.pc["max_scaled"] = pc_max_over_scaling(pe.encounter).pc;
     } else if (m == "coppola3d") {
       a.pc["coppola3d"] = pc_coppola_3d(p, s, a.hard_body_radius_m);
+    } else if (m == "hall3d") {
+      const Hall3dResult r = pc_hall_3d(p, s, a.hard_body_radius_m);
+      a.pc["hall3d"] = r.pc;
+      a.hall3d = r;
+      if (!r.converged) {
+        a.warnings.push_back(fmt::format("hall3d: the time integral did not reach its tolerance within {} rate "
+                                         "evaluations; Nc {:.3e} is approximate",
+                                         r.rate_evaluations, r.nc));
+      }
     } else if (m == "montecarlo") {
       MonteCarloOptions mo;
       mo.samples = options.monte_carlo_samples;

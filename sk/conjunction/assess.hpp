@@ -13,6 +13,7 @@
 #include "sk/conjunction/cdm.hpp"
 #include "sk/conjunction/encounter.hpp"
 #include "sk/conjunction/monte_carlo.hpp"
+#include "sk/conjunction/probability_hall3d.hpp"
 
 namespace sk::conjunction {
 
@@ -31,7 +32,7 @@ inline constexpr double pc_consistency_factor = 10.0;
 inline constexpr double max_hard_body_radius_m = 10000.0;
 
 struct AssessmentOptions {
-  // Also: alfano_strips, patera, alfriend, max_scaled, coppola3d, montecarlo.
+  // Also: alfano_strips, patera, alfriend, max_scaled, coppola3d, montecarlo, hall3d, sdmc.
   std::vector<std::string> methods = {"foster", "chan", "alfano", "max"};
   int chan_terms = 4;  // Dani 2022's truncation
   std::optional<double> hard_body_radius_m;  // overrides the message
@@ -60,6 +61,7 @@ struct Assessment {
   std::string cdm_pc_method;
   std::map<std::string, double> pc;
   std::optional<MonteCarloResult> monte_carlo;
+  std::optional<Hall3dResult> hall3d;
   ShortTermCheck short_term;
   std::vector<std::string> warnings;
   std::vector<std::string> clamped;  // methods whose value fell outside [0, 1] and was clamped
@@ -81,6 +83,11 @@ void check_options(const AssessmentOptions& options);
 // (or below 0) are clamped into [0, 1], listed in `clamped` and explained in the warnings; a NaN
 // probability throws NumericalError.
 Assessment assess(const Cdm& cdm, const AssessmentOptions& options = {});
+
+// Object n (0 or 1) of a message as an inertial state and 6×6 covariance in SI units: an
+// Earth-fixed frame made inertial (v += ω⊕×r), a NaN velocity block taken as zero, an indefinite
+// covariance repaired by eigenvalue clipping (floor 1e-12·λ_max) with a warning appended.
+ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings);
 
 ShortTermCheck short_term_check(const ObjectState& primary, const ObjectState& secondary,
                                 const Encounter2D& encounter);

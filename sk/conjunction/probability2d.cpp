@@ -6,6 +6,7 @@
 #include <queue>
 #include <vector>
 
+#include "sk/conjunction/gauss_kronrod.hpp"
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 
@@ -22,60 +23,25 @@ double normal_interval(double a, double b) {
   return 1.0 - 0.5 * std::erfc(b / sqrt2) - 0.5 * std::erfc(-a / sqrt2);
 }
 
-// 15-point Gauss–Kronrod rule (abscissae and weights from QUADPACK).
-constexpr std::array<double, 8> gk_x = {
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245, 0.0};
-constexpr std::array<double, 8> gk_w = {
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr std::array<double, 4> g7_w = {0.129484966168869693270611432679082,
-                                        0.279705391489276667901467771423780,
-                                        0.381830050505118944950369775488975,
-                                        0.417959183673469387755102040816327};
-
-struct Panel {
-  double a, b, value, error;
-  bool operator<(const Panel& o) const { return error < o.error; }
-};
-
-template <class F>
-Panel gauss_kronrod(const F& f, double a, double b) {
-  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-  const double fc = f(c);
-  double kronrod = fc * gk_w[7];
-  double gauss = fc * g7_w[3];
-  for (int i = 0; i < 7; ++i) {
-    const double fsum = f(c - h * gk_x[i]) + f(c + h * gk_x[i]);
-    kronrod += gk_w[i] * fsum;
-    if (i % 2 == 1) gauss += g7_w[i / 2] * fsum;
-  }
-  return {a, b, kronrod * h, std::abs((kronrod - gauss) * h)};
-}
-
 // Adaptive bisection of the panel with the largest error estimate until the total error is below
 // rel_tol·|total| (the Gauss–Kronrod difference overestimates the error of the Kronrod value).
 template <class F>
 double integrate_adaptive(const F& f, const std::vector<double>& breaks, double rel_tol) {
-  std::priority_queue<Panel> panels;
+  std::priority_queue<KronrodPanel> panels;
   double total = 0.0, error = 0.0;
   for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    Panel p = gauss_kronrod(f, breaks[i], breaks[i + 1]);
+    KronrodPanel p = gauss_kronrod(f, breaks[i], breaks[i + 1]);
     total += p.value;
     error += p.error;
     panels.push(p);
   }
   int subdivisions = 0;
   while (error > rel_tol * std::abs(total) && error > 1e-300 && subdivisions < 4000) {
-    const Panel worst = panels.top();
+    const KronrodPanel worst = panels.top();
     panels.pop();
     const double mid = 0.5 * (worst.a + worst.b);
-    const Panel left = gauss_kronrod(f, worst.a, mid);
-    const Panel right = gauss_kronrod(f, mid, worst.b);
+    const KronrodPanel left = gauss_kronrod(f, worst.a, mid);
+    const KronrodPanel right = gauss_kronrod(f, mid, worst.b);
     total += left.value + right.value - worst.value;
     error += left.error + right.error - worst.error;
     panels.push(left);
