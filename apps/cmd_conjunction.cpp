@@ -30,7 +30,8 @@ struct AssessArgs {
   std::string methods = "foster,chan,alfano,max";
   std::optional<std::string> hbr_m;  // text, parsed strictly below
   int chan_terms = 4;
-  std::string samples = "100000";
+  std::optional<std::string> samples;       // montecarlo: the count (100000); sdmc: the most (1e7)
+  std::optional<std::string> rel_accuracy;  // sdmc only
   std::string seed = "20061992";
 };
 
@@ -61,6 +62,18 @@ double parse_hbr(const std::string& text) {
     throw InputError(fmt::format("option --hbr '{}': the combined hard-body radius must be a positive length in m, "
                                  "at most {:g} m",
                                  printable(text, 40), conjunction::max_hard_body_radius_m));
+  }
+  return v;
+}
+
+// --rel-accuracy: the 95 % half-width of the SDMC estimate relative to it, above 0 and below 1.
+double parse_rel_accuracy(const std::string& text) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !(v > 0.0) || !(v < 1.0)) {
+    throw InputError(fmt::format("option --rel-accuracy '{}': give the relative 95 % half-width wanted, above 0 and "
+                                 "below 1 (e.g. 0.05)",
+                                 printable(text, 40)));
   }
   return v;
 }
@@ -97,6 +110,25 @@ nlohmann::json to_json(const conjunction::Assessment& a) {
                    {"converged", a.hall3d->converged},
                    {"rate_evaluations", a.hall3d->rate_evaluations}};
   }
+  if (a.sdmc) {
+    j["sdmc"] = {{"samples", a.sdmc->samples},
+                 {"hits", a.sdmc->hits},
+                 {"lower_95", a.sdmc->lower},
+                 {"upper_95", a.sdmc->upper},
+                 {"standard_error", a.sdmc->standard_error},
+                 {"effective_samples", a.sdmc->effective_samples},
+                 {"importance_sampling", a.sdmc->importance_sampling},
+                 {"shift_sigma", a.sdmc->shift_mahalanobis},
+                 {"start_s", a.sdmc->start_s},
+                 {"end_s", a.sdmc->end_s},
+                 {"threads", a.sdmc->threads}};
+  }
+  j["usage"] = {{"pc2d_assumptions_fail", a.usage.pc2d_assumptions_fail},
+                {"pc3d_assumptions_fail", a.usage.pc3d_assumptions_fail},
+                {"covariance_repaired", a.usage.covariance_repaired},
+                {"conjunction_duration_s", a.usage.conjunction_duration_s},
+                {"orbital_period_s", a.usage.orbital_period_s},
+                {"reasons", a.usage.reasons}};
   if (a.cdm_pc) j["cdm_pc"] = {{"value", *a.cdm_pc}, {"method", a.cdm_pc_method}};
   j["short_term"] = {{"holds", a.short_term.holds},
                      {"encounter_duration_s", a.short_term.encounter_duration_s},
@@ -124,6 +156,11 @@ void print_table(const conjunction::Assessment& a) {
     fmt::print("  Hall 3D Nc           {:.6e} over [{:.6g}, {:.6g}] s about TCA ({} rate evaluations)\n", a.hall3d->nc,
                a.hall3d->start_s, a.hall3d->end_s, a.hall3d->rate_evaluations);
   }
+  if (a.sdmc) {
+    fmt::print("  SDMC 95 %            [{:.6e}, {:.6e}] ({} hits of {} samples{})\n", a.sdmc->lower, a.sdmc->upper,
+               a.sdmc->hits, a.sdmc->samples, a.sdmc->importance_sampling ? ", importance sampling" : "");
+  }
+  for (const auto& reason : a.usage.reasons) fmt::print("  usage: {}\n", reason);
   if (a.cdm_pc) fmt::print("  Pc in message        {:.6e} ({})\n", *a.cdm_pc, shown(a.cdm_pc_method));
   for (const auto& w : a.warnings) fmt::print("  warning: {}\n", printable(w, 1000));
 }
@@ -133,7 +170,13 @@ int run_assess(const AssessArgs& args) {
   options.methods = split_methods(args.methods);
   options.chan_terms = args.chan_terms;
   if (args.hbr_m) options.hard_body_radius_m = parse_hbr(*args.hbr_m);
-  options.monte_carlo_samples = parse_count(args.samples, "--samples", 1, conjunction::max_monte_carlo_samples);
+  if (args.samples) {
+    const std::size_t n = parse_count(*args.samples, "--samples", 1, conjunction::max_monte_carlo_samples);
+    options.monte_carlo_samples = n;
+    options.sdmc_max_samples = n;
+    options.sdmc_rel_accuracy = 0.0;  // exactly that many, unless --rel-accuracy is given too
+  }
+  if (args.rel_accuracy) options.sdmc_rel_accuracy = parse_rel_accuracy(*args.rel_accuracy);
   options.monte_carlo_seed = parse_count(args.seed, "--seed", 0, std::numeric_limits<std::uint64_t>::max());
   conjunction::check_options(options);  // every option error before the first file
 
@@ -182,15 +225,18 @@ void register_conjunction(CLI::App& app) {
   assess->add_flag("--json", args->json, "one JSON object per conjunction");
   assess->add_option("--method", args->methods,
                      "comma-separated: foster, chan, alfano, alfano_strips, patera, alfriend, max, max_scaled, "
-                     "coppola3d, montecarlo, hall3d")
+                     "coppola3d, montecarlo, hall3d, sdmc")
       ->capture_default_str();
   assess->add_option("--hbr", args->hbr_m, "combined hard-body radius in m, above 0 and at most 10000 (overrides the message)");
   assess->add_option("--chan-terms", args->chan_terms, "terms of Chan's series, 1 to 1000 (Dani 2022: 4)")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   assess->add_option("--samples", args->samples,
-                     fmt::format("Monte Carlo samples, 1 to {}", conjunction::max_monte_carlo_samples))
-      ->capture_default_str();
-  assess->add_option("--seed", args->seed, "Monte Carlo seed, 0 to 2^64-1")->capture_default_str();
+                     fmt::format("Monte Carlo samples, 1 to {} (montecarlo: default 100000; sdmc: exactly this many, "
+                                 "or at most this many with --rel-accuracy; default at most 1e7)",
+                                 conjunction::max_monte_carlo_samples));
+  assess->add_option("--rel-accuracy", args->rel_accuracy,
+                     "sdmc: stop when the 95 % half-width is below this fraction of Pc (default 0.1)");
+  assess->add_option("--seed", args->seed, "Monte Carlo seed (montecarlo, sdmc), 0 to 2^64-1")->capture_default_str();
   assess->callback([args] {
     const int code = run_assess(*args);
     if (code != exit_ok) throw CLI::RuntimeError(code);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "sk/conjunction/probability2d.hpp"
+#include "sk/conjunction/collision_rate.hpp"
 #include "sk/conjunction/probability3d.hpp"
 #include "sk/conjunction/two_body.hpp"
 #include "sk/core/constants.hpp"
@@ -41,13 +42,14 @@ std::string method_of_message(const std::string& cdm_method) {
   if (m.rfind("ALFRIEND", 0) == 0) return "alfriend";
   if (m.rfind("MAX", 0) == 0) return "max";
   if (m.rfind("HALL", 0) == 0) return "hall3d";
+  if (m.rfind("SDMC", 0) == 0) return "sdmc";
   if (m.rfind("MONTE", 0) == 0 || m.rfind("MC", 0) == 0) return "montecarlo";
   return "";
 }
 
 }  // namespace
 
-ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings) {
+ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings, bool* repaired) {
   const CdmObject& o = cdm.objects[n];
   const std::string who = n == 0 ? "OBJECT1" : "OBJECT2";
   if (!o.state_km.allFinite()) throw InputError(cdm.source, o.line, "X", who + " state vector contains NaN");
@@ -71,6 +73,7 @@ ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& wa
   }
   // Real 6×6 CDM covariances are often slightly indefinite; the Monte Carlo needs a square root.
   const RepairedCovariance rc = repair_covariance(c6, 1e-12);
+  if (repaired) *repaired = rc.repaired;
   if (rc.repaired) {
     warnings.push_back(fmt::format("{} 6x6 covariance not positive definite (smallest eigenvalue "
                                    "{:.3g}); eigenvalues clipped",
@@ -84,7 +87,7 @@ ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& wa
 const std::vector<std::string>& known_methods() {
   static const std::vector<std::string> m = {"foster", "chan",       "alfano",    "alfano_strips", "patera",
                                              "alfriend", "max",      "max_scaled", "coppola3d",    "montecarlo",
-                                             "hall3d"};
+                                             "hall3d",   "sdmc"};
   return m;
 }
 
@@ -104,6 +107,12 @@ void check_options(const AssessmentOptions& o) {
   }
   if (o.monte_carlo_samples < 1 || o.monte_carlo_samples > max_monte_carlo_samples) {
     throw InputError(fmt::format("{} Monte Carlo samples: give 1 to {}", o.monte_carlo_samples, max_monte_carlo_samples));
+  }
+  if (o.sdmc_max_samples < 1 || o.sdmc_max_samples > sdmc_max_samples) {
+    throw InputError(fmt::format("{} SDMC samples: give 1 to {}", o.sdmc_max_samples, sdmc_max_samples));
+  }
+  if (!(o.sdmc_rel_accuracy >= 0.0 && o.sdmc_rel_accuracy < 1.0)) {
+    throw InputError(fmt::format("SDMC relative accuracy {}: give a number in [0, 1)", o.sdmc_rel_accuracy));
   }
 }
 
@@ -226,8 +235,14 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
                      fmt::format("hard-body radius {} m: it must be positive and at most {:g} m", a.hard_body_radius_m,
                                  max_hard_body_radius_m));
   }
-  const ObjectState p = cdm_object_state(cdm, 0, a.warnings);
-  const ObjectState s = cdm_object_state(cdm, 1, a.warnings);
+  bool repaired_p = false, repaired_s = false;
+  const ObjectState p = cdm_object_state(cdm, 0, a.warnings, &repaired_p);
+  const ObjectState s = cdm_object_state(cdm, 1, a.warnings, &repaired_s);
+  if (repaired_p || repaired_s) {
+    a.usage.covariance_repaired = true;
+    a.usage.reasons.push_back(std::string(repaired_p && repaired_s ? "both objects'" : repaired_p ? "OBJECT1's" : "OBJECT2's") +
+                              " 6x6 covariance not positive definite: eigenvalues clipped to 1e-12 of the largest");
+  }
   // The encounter frame is built on the relative velocity; without one there is no encounter.
   if ((p.state.tail<3>() - s.state.tail<3>()).norm() < 1e-6) {
     throw InputError(cdm.source, cdm.objects[1].line, "X_DOT",
@@ -266,7 +281,30 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
         a.short_term.path_curvature_m, a.short_term.velocity_spread_m,
         a.short_term.encounter_duration_s, a.short_term.smallest_scale_m));
   }
+  // Usage of the 2D methods: the short-term check and the linear-conjunction duration against the
+  // orbital period (see UsageFlags).
+  a.usage.orbital_period_s = std::min(orbital_period(p.state), orbital_period(s.state));
+  {
+    const auto [t0, t1] = linear_conjunction_bounds(p, s, a.hard_body_radius_m, 1e-16);
+    a.usage.conjunction_duration_s = t1 - t0;
+  }
+  if (!a.short_term.holds) {
+    a.usage.pc2d_assumptions_fail = true;
+    a.usage.reasons.push_back("2D: the short-term check fails (path curvature or velocity spread above 10 % of "
+                              "min(HBR, encounter-plane sigma))");
+  }
+  if (a.usage.conjunction_duration_s > 0.05 * a.usage.orbital_period_s) {
+    a.usage.pc2d_assumptions_fail = true;
+    a.usage.reasons.push_back(fmt::format("2D: conjunction duration {:.4g} s exceeds 5 % of the orbital period "
+                                          "{:.4g} s",
+                                          a.usage.conjunction_duration_s, a.usage.orbital_period_s));
+  }
   const PrincipalEncounter pa = principal_axes(pe.encounter);
+  std::optional<Hall3dResult> hall;
+  auto run_hall = [&]() -> const Hall3dResult& {
+    if (!hall) hall = pc_hall_3d(p, s, a.hard_body_radius_m);
+    return *hall;
+  };
   for (const std::string& m : options.methods) {
     if (m == "foster") {
       a.pc["foster"] = pc_foster(pe.encounter);
@@ -302,13 +340,29 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
     } else if (m == "coppola3d") {
       a.pc["coppola3d"] = pc_coppola_3d(p, s, a.hard_body_radius_m);
     } else if (m == "hall3d") {
-      const Hall3dResult r = pc_hall_3d(p, s, a.hard_body_radius_m);
+      const Hall3dResult& r = run_hall();
       a.pc["hall3d"] = r.pc;
       a.hall3d = r;
       if (!r.converged) {
         a.warnings.push_back(fmt::format("hall3d: the time integral did not reach its tolerance within {} rate "
                                          "evaluations; Nc {:.3e} is approximate",
                                          r.rate_evaluations, r.nc));
+      }
+    } else if (m == "sdmc") {
+      SdmcOptions so;
+      so.max_samples = options.sdmc_max_samples;
+      so.rel_accuracy = options.sdmc_rel_accuracy;
+      so.seed = options.monte_carlo_seed;
+      so.threads = options.sdmc_threads;
+      so.span_s = std::make_pair(run_hall().start_s, run_hall().end_s);
+      const SdmcResult r = pc_sdmc(p, s, a.hard_body_radius_m, so);
+      a.pc["sdmc"] = r.pc;
+      a.sdmc = r;
+      if (options.sdmc_rel_accuracy > 0.0 && r.pc > 0.0 &&
+          0.5 * (r.upper - r.lower) > options.sdmc_rel_accuracy * r.pc) {
+        a.warnings.push_back(fmt::format("sdmc: relative accuracy {:g} not reached in {} samples (95 % interval "
+                                         "[{:.3e}, {:.3e}])",
+                                         options.sdmc_rel_accuracy, r.samples, r.lower, r.upper));
       }
     } else if (m == "montecarlo") {
       MonteCarloOptions mo;
@@ -317,6 +371,28 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       const MonteCarloResult r = pc_monte_carlo(p, s, a.hard_body_radius_m, mo);
       a.pc["montecarlo"] = r.pc;
       a.monte_carlo = r;
+    }
+  }
+  if (hall) {
+    // Usage of Hall 3D (see UsageFlags).
+    const RelativeGaussian g0 = relative_gaussian_at(p, s, hall->start_s), g1 = relative_gaussian_at(p, s, hall->end_s);
+    const double sigma = std::sqrt(std::max(g0.covariance.topLeftCorner<3, 3>().trace(),
+                                            g1.covariance.topLeftCorner<3, 3>().trace()));
+    const double radius = p.state.head<3>().norm();
+    if (hall->span_limited_by_period) {
+      a.usage.pc3d_assumptions_fail = true;
+      a.usage.reasons.push_back("3D: the collision rate has not decayed at +-half an orbital period (not an isolated "
+                                "conjunction)");
+    }
+    if (!hall->converged) {
+      a.usage.pc3d_assumptions_fail = true;
+      a.usage.reasons.push_back("3D: the time integral did not converge");
+    }
+    if (sigma > 0.01 * radius) {
+      a.usage.pc3d_assumptions_fail = true;
+      a.usage.reasons.push_back(fmt::format("3D: combined position sigma {:.3g} m exceeds 1 % of the orbit radius: "
+                                            "linearised covariance transport doubtful",
+                                            sigma));
     }
   }
   check_probabilities(a, cdm);

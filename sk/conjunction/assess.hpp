@@ -14,6 +14,7 @@
 #include "sk/conjunction/encounter.hpp"
 #include "sk/conjunction/monte_carlo.hpp"
 #include "sk/conjunction/probability_hall3d.hpp"
+#include "sk/conjunction/sdmc.hpp"
 
 namespace sk::conjunction {
 
@@ -37,7 +38,29 @@ struct AssessmentOptions {
   int chan_terms = 4;  // Dani 2022's truncation
   std::optional<double> hard_body_radius_m;  // overrides the message
   std::size_t monte_carlo_samples = 100000;
-  std::uint64_t monte_carlo_seed = 20061992;
+  std::uint64_t monte_carlo_seed = 20061992;  // also the seed of sdmc
+  std::size_t sdmc_max_samples = 10'000'000;  // sdmc: the most samples drawn
+  double sdmc_rel_accuracy = 0.1;             // sdmc: stop at this 95 % half-width / Pc; 0: all samples
+  unsigned sdmc_threads = 0;                  // 0: all hardware threads
+};
+
+// Usage flags like NASA CARA's (UsageViolationPc2D and the 3D-Nc checks), with the reasons.
+//  - pc2d_assumptions_fail: the short-term check below fails, or the linear-conjunction duration
+//    (Coppola 2012b bounds, γ = 1e-16) exceeds 5 % of the shorter orbital period (CARA's
+//    LowVelThreshold of its Monte Carlo tools).
+//  - pc3d_assumptions_fail: Hall 3D's rate had not decayed at ±half an orbital period (the
+//    encounter is not isolated within one orbit), its quadrature did not converge, or the
+//    combined position σ exceeds 1 % of the orbit radius at the span's ends [D: the covariance is
+//    then too large for a linearised transport about the mean].
+//  - covariance_repaired: an object's 6×6 covariance was not positive definite and was repaired
+//    by eigenvalue clipping (floor 1e-12·λ_max, eigenvectors kept; Hall 2021 and CARA clip too).
+struct UsageFlags {
+  bool pc2d_assumptions_fail = false;
+  bool pc3d_assumptions_fail = false;
+  bool covariance_repaired = false;
+  double conjunction_duration_s = 0.0;  // Coppola 2012b linear bounds, γ = 1e-16
+  double orbital_period_s = 0.0;        // the shorter of the two
+  std::vector<std::string> reasons;
 };
 
 struct ShortTermCheck {
@@ -62,6 +85,8 @@ struct Assessment {
   std::map<std::string, double> pc;
   std::optional<MonteCarloResult> monte_carlo;
   std::optional<Hall3dResult> hall3d;
+  std::optional<SdmcResult> sdmc;
+  UsageFlags usage;
   ShortTermCheck short_term;
   std::vector<std::string> warnings;
   std::vector<std::string> clamped;  // methods whose value fell outside [0, 1] and was clamped
@@ -73,7 +98,8 @@ std::string method_list();
 
 // Throws InputError for options no assessment can use: no or unknown methods, a hard-body radius
 // that is not a positive finite length, Chan terms outside 1..1000, Monte Carlo samples outside
-// 1..max_monte_carlo_samples. assess() calls it; a batch calls it once before the first file.
+// 1..max_monte_carlo_samples, SDMC samples outside 1..sdmc_max_samples or a relative accuracy
+// outside [0, 1). assess() calls it; a batch calls it once before the first file.
 void check_options(const AssessmentOptions& options);
 
 // The message's states are in its REF_FRAME; an Earth-fixed frame (ITRF…) is turned into the
@@ -87,7 +113,8 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options = {});
 // Object n (0 or 1) of a message as an inertial state and 6×6 covariance in SI units: an
 // Earth-fixed frame made inertial (v += ω⊕×r), a NaN velocity block taken as zero, an indefinite
 // covariance repaired by eigenvalue clipping (floor 1e-12·λ_max) with a warning appended.
-ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings);
+ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& warnings,
+                             bool* repaired = nullptr);
 
 ShortTermCheck short_term_check(const ObjectState& primary, const ObjectState& secondary,
                                 const Encounter2D& encounter);

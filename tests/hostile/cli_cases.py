@@ -272,6 +272,26 @@ def _(c):
     c.run(ASSESS + [f, "--hbr", "10", "--seed=-1"], 2, r"option --seed '-1': give a whole number from 0 to 18446744073709551615")
 
 
+# [pc3d] issue #17 part 3: the options of --method sdmc and hall3d.
+@case("sdmc_options_bounded")
+def _(c):
+    f = c.write("a.txt", c.cdm())
+    for v in ("abc", "nan", "-5", "0", "1e7", "100000001", "99999999999999999999999"):
+        c.run(ASSESS + [f, "--hbr", "10", "--method", "sdmc", "--samples=" + v], 2,
+              r"input error: option --samples '" + re.escape(v) + r"': give a whole number from 1 to 100000000")
+    for v in ("abc", "nan", "inf", "-0.1", "0", "1", "1e300"):
+        c.run(ASSESS + [f, "--hbr", "10", "--method", "sdmc", "--rel-accuracy=" + v], 2,
+              r"input error: option --rel-accuracy '" + re.escape(v) + r"': give the relative 95 % half-width wanted, "
+              r"above 0 and below 1 \(e\.g\. 0\.05\)")
+    for v in ("x", "nan", "-1", "18446744073709551616"):
+        c.run(ASSESS + [f, "--hbr", "10", "--method", "sdmc", "--seed=" + v], 2,
+              r"input error: option --seed '" + re.escape(v) + r"': give a whole number from 0 to 18446744073709551615")
+    p = c.run(ASSESS + [f, "--hbr", "10", "--method", "hall3d,sdmc", "--samples", "20000", "--json"], 0)
+    j = json.loads(p.stdout)[0]
+    if not (j["sdmc"]["samples"] == 20000 and j["hall3d"]["nc"] > 0 and "usage" in j and "sdmc" in j["pc"]):
+        fail(f"sdmc/hall3d JSON keys missing: {j}")
+
+
 @case("tca_with_space")
 def _(c):
     f = c.write("tca.txt", replace(c.cdm(), "2010-03-13T22:37:52.618", "2010-03-13 22:37:52.618"))
