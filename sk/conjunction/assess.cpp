@@ -339,6 +339,10 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       a.pc["max_scaled"] = pc_max_over_scaling(pe.encounter).pc;
     } else if (m == "coppola3d") {
       a.pc["coppola3d"] = pc_coppola_3d(p, s, a.hard_body_radius_m);
+      if (a.usage.pc2d_assumptions_fail) {
+        a.warnings.push_back("coppola3d: integrates the linear-conjunction window only and misses the later "
+                             "entries of a slow encounter; use hall3d or sdmc");
+      }
     } else if (m == "hall3d") {
       const Hall3dResult& r = run_hall();
       a.pc["hall3d"] = r.pc;
@@ -371,6 +375,11 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       const MonteCarloResult r = pc_monte_carlo(p, s, a.hard_body_radius_m, mo);
       a.pc["montecarlo"] = r.pc;
       a.monte_carlo = r;
+      if (r.hits == 0) {
+        a.warnings.push_back(fmt::format("montecarlo: no hit in {} samples: Pc is below {:.3g} (95 %), not 0; use "
+                                         "sdmc (importance sampling) for small probabilities",
+                                         r.samples, r.upper));
+      }
     }
   }
   if (hall) {

@@ -244,7 +244,7 @@ double collision_rate(const RelativeGaussian& g, double hard_body_radius, const 
   const Mat3d prr = g.covariance.topLeftCorner<3, 3>();
   const double smallest = Eigen::SelfAdjointEigenSolver<Mat3d>(prr, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (std::sqrt(std::max(smallest, 0.0)) >= 0.5 * hard_body_radius) return sphere_fixed(f, rule);
-  return sphere_adaptive(f, prr, 1e-5);
+  return sphere_adaptive(f, prr, 1e-6);
 }
 
 double collision_rate(const ObjectState& primary, const ObjectState& secondary, double hard_body_radius,

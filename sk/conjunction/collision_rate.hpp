@@ -18,7 +18,7 @@ namespace sk::conjunction {
 // The sphere integral: when the smallest position σ is at least R/2 the density varies slowly over
 // the sphere and a fixed product rule is used (below); otherwise it is a patch or band of angular
 // width ~σ_min/R and a nested adaptive Gauss–Kronrod rule is used, pole along the covariance's
-// narrowest axis, break points at the point of highest density, relative tolerance 1e-5.
+// narrowest axis, break points at the point of highest density, relative tolerance 1e-6.
 //
 // Unit-sphere rule: Gauss–Legendre nodes in cos θ on each hemisphere of a pole along the mean
 // relative velocity (so the kink of the inflow at n̂·v = 0 falls on the equator) × a trapezoid in φ.

@@ -4,7 +4,9 @@
 // hard-body sphere, Ṗ(t) = R²∮ f_r(Rn̂) E[(−n̂·v)⁺ | r = Rn̂] dΩ, with the joint Gaussian of the
 // relative position and velocity carried along the two-body motion of both objects by their
 // linearised state-transition matrices. It counts every entry, so it is an upper bound when the
-// relative trajectory can enter the sphere more than once within the window.
+// relative trajectory can enter the sphere more than once within the window. The window is the
+// linear-conjunction one (t_c ± (8σ_c + 2R)/v): on slow encounters the rate has further humps
+// outside it (Alfano 2009 case 1: 0.150 here, 0.217 with them), which pc_hall_3d integrates.
 #pragma once
 
 #include "sk/conjunction/monte_carlo.hpp"
