@@ -115,7 +115,8 @@ void bind_ccsds(py::module_& m) {
       py::arg("cdm"), py::arg("methods") = conjunction::AssessmentOptions{}.methods, py::arg("hard_body_radius_m") = py::none(),
       py::arg("chan_terms") = 4, py::arg("samples") = std::size_t(100000), py::arg("seed") = std::uint64_t(20061992),
       "Collision probability of a CDM by each method (pc_methods(): foster, chan, alfano, alfano_strips, patera, "
-      "alfriend, max, max_scaled, coppola3d, montecarlo); the same call as `stationkeep conjunction assess`.");
+      "alfriend, max, max_scaled, coppola3d, montecarlo, hall3d, sdmc); the same call as `stationkeep conjunction "
+      "assess` (sdmc: at most 1e7 samples, stopping at 10 % relative accuracy).");
 
   // OEM.
   py::class_<io::OemSegment>(m, "OemSegment",
