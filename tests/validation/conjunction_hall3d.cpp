@@ -65,6 +65,36 @@ TEST(ConjunctionHall3D, AlfanoCasesAgreeWithCaraPc3D) {
   }
 }
 
+// Alfano case 8 (MEO, 0.0009 m/s): the rate has not decayed at ±half an orbital period, so the
+// encounter is not isolated and Nc counts re-entries: the 3D usage flag must be raised (CARA 3D
+// 0.03525, 2D 0.03695; here Nc 0.03644).
+TEST(ConjunctionHall3D, FlagsTheNonIsolatedAlfanoCase8) {
+  const Cdm cdm = io::read_cdm_file(alfano_file(8));
+  AssessmentOptions ao;
+  ao.methods = {"foster", "hall3d"};
+  const Assessment a = assess(cdm, ao);
+  std::printf("Alfano case 8: foster %.6e hall3d %.6e, flags 2D %d 3D %d repaired %d\n", a.pc.at("foster"),
+              a.pc.at("hall3d"), a.usage.pc2d_assumptions_fail, a.usage.pc3d_assumptions_fail,
+              a.usage.covariance_repaired);
+  EXPECT_TRUE(a.usage.pc2d_assumptions_fail);
+  EXPECT_TRUE(a.usage.pc3d_assumptions_fail);
+  EXPECT_TRUE(a.hall3d->span_limited_by_period);
+}
+
+// The fast data.dat events raise no flag (the 2D methods apply), CDMExample1's indefinite 6×6
+// covariance is reported as repaired.
+TEST(ConjunctionHall3D, UsageFlagsOnFastEncounters) {
+  const Cdm cdm = io::read_cdm_file(std::string(SK_SHARED_DATA_DIR) + "/ccsds/cdm/CDMExample1.txt");
+  AssessmentOptions ao;
+  ao.methods = {"foster", "hall3d"};
+  ao.hard_body_radius_m = 10.0;
+  const Assessment a = assess(cdm, ao);
+  EXPECT_FALSE(a.usage.pc2d_assumptions_fail);
+  EXPECT_FALSE(a.usage.pc3d_assumptions_fail);
+  EXPECT_TRUE(a.usage.covariance_repaired);  // object 1: smallest eigenvalue −6.1e-3
+  EXPECT_LT(a.usage.conjunction_duration_s, 0.05 * a.usage.orbital_period_s);
+}
+
 // data.dat rows → states with position-only covariances (the 2D assumption).
 struct Event {
   int id;

@@ -49,6 +49,23 @@ TEST(ConjunctionHall3DvsSdmc, AlfanoCases) {
   }
 }
 
+// Alfano case 8 (0.0009 m/s) raises the 3D usage flag (the rate has not decayed at ±P/2): Nc
+// counts re-entries and is only an upper bound of the probability, so the check is Nc ≥ the
+// SDMC lower bound (measured: Nc 0.03644, SDMC 2e5 samples 0.03592 [0.03493, 0.03694]).
+TEST(ConjunctionHall3DvsSdmc, AlfanoCase8NcBoundsTheProbability) {
+  const Cdm cdm = io::read_cdm_file(std::string(SK_SOURCE_DIR) + "/tests/validation/conjunction_alfano2009/AlfanoTestCase08.cdm");
+  std::vector<std::string> w;
+  const ObjectState p = cdm_object_state(cdm, 0, w), s = cdm_object_state(cdm, 1, w);
+  const Hall3dResult h = pc_hall_3d(p, s, 4.0);
+  SdmcOptions o;
+  o.max_samples = 1'000'000;
+  o.span_s = std::make_pair(h.start_s, h.end_s);
+  const SdmcResult r = pc_sdmc(p, s, 4.0, o);
+  std::printf("Alfano case 8: hall3d Nc %.6e  SDMC %.6e [%.6e, %.6e]\n", h.nc, r.pc, r.lower, r.upper);
+  EXPECT_TRUE(h.span_limited_by_period);
+  EXPECT_GE(h.nc, r.lower);
+}
+
 TEST(ConjunctionHall3DvsSdmc, SlowGeoCollocationPass) {
   ObjectState p, s;
   const double r = 42164.17e3, v = std::sqrt(3.986004415e14 / r);
