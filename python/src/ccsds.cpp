@@ -106,6 +106,9 @@ void bind_ccsds(py::module_& m) {
         options.chan_terms = chan_terms;
         options.monte_carlo_samples = samples;
         options.monte_carlo_seed = seed;
+        // [pc3d] as `--samples N` of the command: sdmc draws exactly `samples` samples.
+        options.sdmc_max_samples = samples;
+        options.sdmc_rel_accuracy = 0.0;
         conjunction::check_options(options);
         if (samples < 1 || samples > conjunction::max_monte_carlo_samples)
           throw InputError("", 0, "samples", "give 1 to " + std::to_string(conjunction::max_monte_carlo_samples) + " samples");
@@ -116,7 +119,7 @@ void bind_ccsds(py::module_& m) {
       py::arg("chan_terms") = 4, py::arg("samples") = std::size_t(100000), py::arg("seed") = std::uint64_t(20061992),
       "Collision probability of a CDM by each method (pc_methods(): foster, chan, alfano, alfano_strips, patera, "
       "alfriend, max, max_scaled, coppola3d, montecarlo, hall3d, sdmc); the same call as `stationkeep conjunction "
-      "assess` (sdmc: at most 1e7 samples, stopping at 10 % relative accuracy).");
+      "assess --samples N` (montecarlo and sdmc draw exactly `samples` samples).");
 
   // OEM.
   py::class_<io::OemSegment>(m, "OemSegment",
