@@ -51,7 +51,7 @@ TEST(ConjunctionHall3DvsSdmc, AlfanoCases) {
 
 // Alfano case 8 (0.0009 m/s) raises the 3D usage flag (the rate has not decayed at ±P/2): Nc
 // counts re-entries and is only an upper bound of the probability, so the check is Nc ≥ the
-// SDMC lower bound (measured: Nc 0.03644, SDMC 2e5 samples 0.03592 [0.03493, 0.03694]).
+// SDMC lower bound (measured: Nc 0.03644, SDMC 1e6 samples 0.03614 [0.03569, 0.03660]).
 TEST(ConjunctionHall3DvsSdmc, AlfanoCase8NcBoundsTheProbability) {
   const Cdm cdm = io::read_cdm_file(std::string(SK_SOURCE_DIR) + "/tests/validation/conjunction_alfano2009/AlfanoTestCase08.cdm");
   std::vector<std::string> w;
