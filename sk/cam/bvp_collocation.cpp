@@ -4,6 +4,8 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "sk/core/error.hpp"
@@ -100,9 +102,7 @@ VecXd residual(const BvpProblem& p, const Layout& l, const std::vector<BvpRegion
   f.head(nc) = g;
   if (jac) {
     const auto add_column = [&](int col, const VecXd& d) {
-      for (int r = 0; r < nc; ++r) {
-        if (d(r) != 0.0) trip.emplace_back(r, col, d(r));
-      }
+      for (int r = 0; r < nc; ++r) trip.emplace_back(r, col, d(r));
     };
     for (int k = 0; k < nk; ++k) {
       for (int side = 0; side < 2; ++side) {
@@ -158,8 +158,8 @@ VecXd residual(const BvpProblem& p, const Layout& l, const std::vector<BvpRegion
         const int ci = l.offset[k] + n * static_cast<int>(i);
         for (int r = 0; r < n; ++r) {
           for (int c = 0; c < n; ++c) {
-            if (a(r, c) != 0.0) trip.emplace_back(row + r, ci + c, a(r, c));
-            if (b(r, c) != 0.0) trip.emplace_back(row + r, ci + n + c, b(r, c));
+            trip.emplace_back(row + r, ci + c, a(r, c));
+            trip.emplace_back(row + r, ci + n + c, b(r, c));
           }
         }
         if (m > 0) {
@@ -167,7 +167,7 @@ VecXd residual(const BvpProblem& p, const Layout& l, const std::vector<BvpRegion
           const MatXd cp = -h / 6.0 * (jpi + 4.0 * (jpm + jm * dym_dp) + jpn);
           for (int r = 0; r < n; ++r) {
             for (int c = 0; c < m; ++c) {
-              if (cp(r, c) != 0.0) trip.emplace_back(row + r, l.size - m + c, cp(r, c));
+              trip.emplace_back(row + r, l.size - m + c, cp(r, c));
             }
           }
         }
@@ -209,13 +209,16 @@ bool newton(const BvpProblem& p, std::vector<BvpRegionMesh>& regions, VecXd& par
   Eigen::SparseMatrix<double> jac;
   VecXd f = residual(p, l, regions, z, &jac);
   double fnorm = f.norm();
+  // The pattern (every entry of every block is stored, zero or not) is the same for all Newton
+  // iterations on one mesh: the column ordering and symbolic analysis are done once.
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  lu.analyzePattern(jac);
   for (int it = 0; it < o.max_newton_iterations; ++it) {
     if (!std::isfinite(fnorm)) {
       *why = "non-finite residual";
       return false;
     }
-    lu.compute(jac);
+    lu.factorize(jac);
     if (lu.info() != Eigen::Success) {
       *why = "singular collocation Jacobian";
       return false;
@@ -230,22 +233,32 @@ bool newton(const BvpProblem& p, std::vector<BvpRegionMesh>& regions, VecXd& par
     VecXd zn, fn;
     double fnn = 0.0;
     bool accepted = false;
+    // Damping by the natural monotonicity test of Deuflhard's affine-invariant Newton method
+    // (Deuflhard 2004, NLEQ-ERR): the simplified Newton correction J⁻¹F(z + λΔ), with the factored
+    // Jacobian, must be shorter than the step Δ. Unlike ‖F‖ this does not depend on how the
+    // equations are scaled — costates weakly seen through a small thrust make ‖F‖ a poor judge.
+    const double dz_norm = dz.norm();
     for (int ls = 0; ls < 12; ++ls) {
       zn = z + lambda * dz;
       fn = residual(p, l, regions, zn, nullptr);
       fnn = fn.norm();
-      if (std::isfinite(fnn) && fnn <= (1.0 - 1e-4 * lambda) * fnorm) {
-        accepted = true;
-        break;
+      if (std::isfinite(fnn)) {
+        const VecXd dbar = lu.solve(-fn);
+        if (dbar.allFinite() && (dbar.norm() <= (1.0 - 0.25 * lambda) * dz_norm || fnn <= o.residual_tolerance)) {
+          accepted = true;
+          break;
+        }
       }
       lambda *= 0.5;
     }
     const double step = (lambda * dz).lpNorm<Eigen::Infinity>();
+    if (std::getenv("SK_BVP_TRACE")) std::fprintf(stderr, "  newton %d: |F| %.3e -> %.3e (max %.3e at %d), lambda %.3g, step %.3e\n", it, fnorm, fnn, fn.lpNorm<Eigen::Infinity>(), [&]{ Eigen::Index i; fn.cwiseAbs().maxCoeff(&i); return int(i); }(), lambda, step);
     const double size = 1.0 + z.lpNorm<Eigen::Infinity>();
     if (!accepted) {
       // At the rounding floor the residual cannot decrease any more: a step already negligible is
       // convergence, anything else a stall.
-      if (dz.lpNorm<Eigen::Infinity>() <= 1e3 * o.newton_tolerance * size) {
+      if (dz.lpNorm<Eigen::Infinity>() <= 1e3 * o.newton_tolerance * size ||
+          f.lpNorm<Eigen::Infinity>() <= 1e2 * o.residual_tolerance) {
         store(l, regions, par, z);
         return true;
       }
@@ -255,7 +268,10 @@ bool newton(const BvpProblem& p, std::vector<BvpRegionMesh>& regions, VecXd& par
     z = zn;
     f = fn;
     fnorm = fnn;
-    if (lambda == 1.0 && step <= o.newton_tolerance * size) {
+    // Converged when the step is negligible, or when the equations hold to the residual floor (with
+    // weakly coupled unknowns — costates seen through a small thrust — the step cannot shrink below
+    // the rounding of the equations divided by the coupling).
+    if ((lambda == 1.0 && step <= o.newton_tolerance * size) || f.lpNorm<Eigen::Infinity>() <= o.residual_tolerance) {
       store(l, regions, par, z);
       return true;
     }
@@ -335,6 +351,34 @@ BvpSolution solve_bvp(const BvpProblem& p, const BvpSolution& guess, const BvpOp
   s.converged = false;
   s.newton_iterations = 0;
   s.meshes = 0;
+  // A guess close to the solution (the previous step of a continuation) whose interpolant misses
+  // the new problem's residual tolerance locally — a sharper layer — gets nodes there before Newton.
+  for (int pass = 0; pass < o.refine_guess_passes; ++pass) {
+    bool split = false;
+    int total = 0;
+    std::vector<BvpRegionMesh> refined(nk);
+    for (int k = 0; k < nk; ++k) {
+      const BvpRegionMesh& r = s.regions[k];
+      const std::vector<double> res = interval_residuals(p, r, k, s.parameters, o, atol);
+      BvpRegionMesh& nr = refined[k];
+      for (std::size_t i = 0; i + 1 < r.t.size(); ++i) {
+        nr.t.push_back(r.t[i]);
+        nr.y.push_back(r.y[i]);
+        const int parts = res[i] > 100.0 ? 3 : (res[i] > 1.0 ? 2 : 1);
+        for (int q = 1; q < parts; ++q) {
+          const double t = r.t[i] + (r.t[i + 1] - r.t[i]) * q / parts;
+          nr.t.push_back(t);
+          nr.y.push_back(bvp_evaluate(p, s, k, t));
+          split = true;
+        }
+      }
+      nr.t.push_back(r.t.back());
+      nr.y.push_back(r.y.back());
+      total += static_cast<int>(nr.t.size()) - 1;
+    }
+    if (!split || total > o.max_intervals) break;
+    s.regions = std::move(refined);
+  }
   for (;;) {
     ++s.meshes;
     std::string why;

@@ -57,7 +57,13 @@ struct BvpOptions {
   int max_newton_iterations = 40;
   int max_meshes = 25;
   double newton_tolerance = 1e-11;  // on the max-norm Newton step, relative to 1 + |z|
+  // Or on the max-norm of the collocation and condition equations (absolute: scale the problem so
+  // that its unknowns are of order one).
+  double residual_tolerance = 1e-10;
   bool refine = true;               // false: solve on the given mesh only (convergence-order tests)
+  // Passes of residual-driven refinement of the guess before the first Newton solve (for a guess
+  // that is a nearby problem's solution, as in continuation; 0 for a rough guess).
+  int refine_guess_passes = 0;
 };
 
 // guess: a mesh per region (at least two nodes each) with values there, and the parameters.

@@ -1,0 +1,588 @@
+#include "sk/cam/fuel_optimal.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <memory>
+#include <unsupported/Eigen/NonLinearOptimization>
+
+#include "sk/cam/bvp_collocation.hpp"
+#include "sk/cam/flow.hpp"
+#include "sk/conjunction/two_body.hpp"
+#include "sk/core/error.hpp"
+#include "sk/dynamics/dynamics.hpp"
+#include "sk/dynamics/earth_rotation.hpp"
+#include "sk/env/ephemeris.hpp"
+#include "sk/env/gravity_harmonics.hpp"
+#include "sk/env/gravity_model.hpp"
+
+namespace sk::cam {
+
+double time_above_threshold(const std::vector<double>& t, const std::vector<double>& s, double th) {
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double a = s[i] - th, b = s[i + 1] - th, h = t[i + 1] - t[i];
+    if (a > 0.0 && b > 0.0) {
+      total += h;
+    } else if (a > 0.0 || b > 0.0) {
+      // One crossing on the linear interpolant: the part above the threshold.
+      total += h * std::max(a, b) / std::abs(b - a);
+    }
+  }
+  return total;
+}
+
+ThresholdBisection bisect_switching_threshold(const std::vector<double>& t, const std::vector<double>& s,
+                                              double target, double tolerance) {
+  if (t.size() < 2 || t.size() != s.size() || !(target > 0.0) || !(tolerance > 0.0)) {
+    throw InternalError("bisect_switching_threshold: needs a sampled profile and a positive target");
+  }
+  // Burn time falls from the whole span (threshold at min s) to zero (at max s).
+  double lo = *std::min_element(s.begin(), s.end()), hi = *std::max_element(s.begin(), s.end());
+  if (target >= t.back() - t.front()) {
+    throw NumericalError("the bang-bang burn time Δv/a_max exceeds the manoeuvre span: a_max is too low");
+  }
+  ThresholdBisection b;
+  for (b.iterations = 1; b.iterations <= 200; ++b.iterations) {
+    b.threshold = 0.5 * (lo + hi);
+    b.burn_time = time_above_threshold(t, s, b.threshold);
+    if (std::abs(b.burn_time - target) <= tolerance) {
+      b.converged = true;
+      return b;
+    }
+    (b.burn_time > target ? lo : hi) = b.threshold;
+  }
+  return b;
+}
+
+namespace {
+
+// The problem in the solver's normalised units (DU = |r_p(t_ca)|, μ = 1), as sk/cam/ptpm builds it.
+struct Setup {
+  Units u;
+  Vec3d r_s;
+  Mat3d q;  // R₂bᵀ C⁻¹ R₂b, 1/DU²
+  double smd_target = 0.0;
+  Vec6d x0, xf;
+  double t1 = 0.0, t2 = 0.0;  // TU
+  double a = 0.0;             // a_max, DU/TU²
+  double kappa = 0.0;         // jump scale: λ̃_r⁺ = λ̃_r⁻ − ν̃ κ Q m
+};
+
+Setup setup_of(const CamProblem& p, const Timing& t, double a_max_mps2) {
+  Setup s;
+  s.u = canonical_units(p.geometry.r_primary.norm());
+  s.r_s = p.geometry.r_secondary / s.u.length;
+  const Mat23d r2b = p.projection.frame.projection();
+  s.q = r2b.transpose() * (p.projection.encounter.covariance / (s.u.length * s.u.length)).inverse() * r2b;
+  s.smd_target = p.smd_target;
+  Vec6d ca;
+  ca << p.geometry.r_primary, p.geometry.v_primary;
+  const auto to_norm = [&s](const Vec6d& x) {
+    Vec6d y;
+    y << x.head<3>() / s.u.length, x.tail<3>() / s.u.velocity();
+    return y;
+  };
+  s.x0 = to_norm(conjunction::propagate_two_body(ca, -t.t1_s));
+  s.xf = to_norm(conjunction::propagate_two_body(ca, t.t2_s));
+  s.t1 = t.t1_s / s.u.time;
+  s.t2 = t.t2_s / s.u.time;
+  s.a = a_max_mps2 / s.u.acceleration();
+  // So that ν̃ is of order one: |κ Q m| ~ 1 for a miss m on the SMD̄ ellipse.
+  s.kappa = 1.0 / std::sqrt(s.smd_target * s.q.norm());
+  return s;
+}
+
+// Smoothed state–costate dynamics with scaled costates (switch at |λ̃_v| = 1).
+struct Smoothed {
+  double a = 0.0, rho = 1.0;
+  double throttle(double lv) const { return 0.5 * (1.0 + std::tanh((lv - 1.0) / rho)); }
+  VecXd rhs(const VecXd& y) const {
+    const Vec3d r = y.segment<3>(0), lv = y.segment<3>(9);
+    const double rn = r.norm(), ln = lv.norm();
+    VecXd d(12);
+    d.segment<3>(0) = y.segment<3>(3);
+    d.segment<3>(3) = -r / (rn * rn * rn) - (ln > 0.0 ? a * throttle(ln) / ln : 0.0) * lv;
+    d.segment<3>(6) = -gravity_gradient(r) * lv;
+    d.segment<3>(9) = -y.segment<3>(6);
+    return d;
+  }
+  void jacobian(const VecXd& y, MatXd& j) const {
+    const Vec3d r = y.segment<3>(0), lv = y.segment<3>(9);
+    const double ln = lv.norm();
+    const Mat3d g = gravity_gradient(r);
+    const Mat3d I = Mat3d::Identity();
+    j.setZero();
+    j.block<3, 3>(0, 3) = I;
+    j.block<3, 3>(3, 0) = g;
+    if (ln > 0.0) {
+      const double th = std::tanh((ln - 1.0) / rho);
+      const double e = 0.5 * (1.0 + th), de = 0.5 * (1.0 - th * th) / rho;
+      const Vec3d u = lv / ln;
+      // ∂(ε(|λ|) λ/|λ|)/∂λ = ε' u uᵀ + ε (I − u uᵀ)/|λ|.
+      j.block<3, 3>(3, 9) = -a * (de * u * u.transpose() + e * (I - u * u.transpose()) / ln);
+    }
+    j.block<3, 3>(6, 0) = -gravity_gradient_times_vector_jacobian(r, lv);
+    j.block<3, 3>(6, 9) = -g;
+    j.block<3, 3>(9, 6) = -I;
+  }
+};
+
+BvpProblem smoothed_problem(const Setup& s, const std::shared_ptr<Smoothed>& model) {
+  BvpProblem p;
+  p.dimension = 12;
+  p.parameters = 1;
+  p.breakpoints = {-s.t1, 0.0, s.t2};
+  p.rhs = [model](int, double, const VecXd& y, const VecXd&) { return model->rhs(y); };
+  p.jacobian = [model](int, double, const VecXd& y, const VecXd&, MatXd& jy, MatXd&) { model->jacobian(y, jy); };
+  if (std::getenv("SK_FOP_FDJAC")) p.jacobian = nullptr;
+  p.conditions = [s](const std::vector<VecXd>& ya, const std::vector<VecXd>& yb, const VecXd& nu) {
+    VecXd g(25);
+    const Vec3d miss = yb[0].head<3>() - s.r_s;
+    g.segment<6>(0) = ya[0].head<6>() - s.x0;                  // x(t₀) = x₀
+    g.segment<6>(6) = ya[1].head<6>() - yb[0].head<6>();       // state continuous at TCA
+    g.segment<3>(12) = ya[1].segment<3>(9) - yb[0].segment<3>(9);  // λ_v continuous
+    g.segment<3>(15) = ya[1].segment<3>(6) - (yb[0].segment<3>(6) - nu(0) * s.kappa * (s.q * miss));  // jump
+    g(18) = miss.dot(s.q * miss) / s.smd_target - 1.0;         // SMD(t_ca) = SMD̄
+    g.segment<6>(19) = yb[1].head<6>() - s.xf;                 // x(t_f) = x_f
+    return g;
+  };
+  return p;
+}
+
+// ---- the discontinuous (bang-bang) flow --------------------------------------------------------
+
+Vec12d bang_bang_rhs(const Vec12d& y, bool on, double a) {
+  const Vec3d r = y.segment<3>(0), lv = y.segment<3>(9);
+  const double rn = r.norm();
+  Vec12d d;
+  d.segment<3>(0) = y.segment<3>(3);
+  d.segment<3>(3) = -r / (rn * rn * rn) - (on ? a / lv.norm() : 0.0) * lv;
+  d.segment<3>(6) = -gravity_gradient(r) * lv;
+  d.segment<3>(9) = -y.segment<3>(6);
+  return d;
+}
+
+double switching(const Vec12d& y) { return y.segment<3>(9).norm() - 1.0; }
+
+propagate::AdaptiveSettings bang_bang_settings() {
+  propagate::AdaptiveSettings st = cam_integration_settings();
+  st.error_components = 12;
+  // Switches are looked for at step ends: steps of at most 0.02 TU (≈ 17 s in LEO) cannot hide a
+  // pair of switches, whose burns last minutes.
+  st.max_step = 0.02;
+  return st;
+}
+
+// From (ta, y) to tb with the exact bang-bang control; switch times (|λ̃_v| = 1) located by
+// the Illinois method on the step's dense state to 1e-13 TU. Samples, when wanted, at `times`.
+Vec12d fly_segment(Vec12d y, double ta, double tb, double a, double* burn, std::vector<double>* switches,
+                   const std::vector<double>* times, std::vector<Vec12d>* samples, std::vector<bool>* modes) {
+  bool on = switching(y) > 0.0;
+  std::size_t next = 0;
+  while (times && next < times->size() && (*times)[next] < ta) ++next;
+  for (;;) {
+    const auto f = [on, a](double, const Vec12d& z) { return bang_bang_rhs(z, on, a); };
+    propagate::Rkf78Stepper<Vec12d, std::decay_t<decltype(f)>> st(f, ta, y, bang_bang_settings());
+    bool switched = false;
+    while (st.t() != tb) {
+      st.step(tb);
+      const double s_end = switching(st.y());
+      double t_end = st.t();
+      Vec12d y_end = st.y();
+      if ((on && s_end < 0.0) || (!on && s_end > 0.0)) {
+        double lo = st.t_previous(), hi = st.t();
+        double flo = switching(st.y_previous()), fhi = s_end;
+        int side = 0;
+        for (int it = 0; it < 100 && hi - lo > 1e-13 * (1.0 + std::abs(hi)); ++it) {
+          const double tm = (flo == fhi) ? 0.5 * (lo + hi) : std::clamp(lo - flo * (hi - lo) / (fhi - flo), lo, hi);
+          const double fm = switching(st.state_at(tm));
+          if ((fm > 0.0) == (flo > 0.0)) {
+            lo = tm;
+            flo = fm;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+          } else {
+            hi = tm;
+            fhi = fm;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+          }
+        }
+        t_end = hi;
+        y_end = st.state_at(hi);
+        switched = true;
+      }
+      while (times && next < times->size() && (*times)[next] <= t_end) {
+        samples->push_back(st.state_at((*times)[next]));
+        modes->push_back(on);
+        ++next;
+      }
+      if (switched) {
+        if (on) *burn += t_end - ta;
+        if (switches) switches->push_back(t_end);
+        ta = t_end;
+        y = y_end;
+        on = !on;
+        break;
+      }
+    }
+    if (!switched) {
+      if (on) *burn += tb - ta;
+      return st.y();
+    }
+  }
+}
+
+struct BangBangFlight {
+  Vec12d y_ca, y_f;
+  double burn = 0.0, smd = 0.0;
+  std::vector<double> switches;
+};
+
+BangBangFlight fly_bang_bang(const Setup& s, const Vec6d& lambda0, double nu, const std::vector<double>* times = nullptr,
+                             std::vector<Vec12d>* samples = nullptr, std::vector<bool>* modes = nullptr) {
+  BangBangFlight f;
+  Vec12d y0;
+  y0 << s.x0, lambda0;
+  f.y_ca = fly_segment(y0, -s.t1, 0.0, s.a, &f.burn, &f.switches, times, samples, modes);
+  const Vec3d miss = f.y_ca.head<3>() - s.r_s;
+  f.smd = miss.dot(s.q * miss);
+  Vec12d yp = f.y_ca;
+  yp.segment<3>(6) -= nu * s.kappa * (s.q * miss);
+  // Samples at TCA itself come from the first arc; the second arc's start at 0 only if asked after.
+  std::vector<double> rest;
+  if (times) {
+    for (double t : *times) {
+      if (t > 0.0) rest.push_back(t);
+    }
+  }
+  f.y_f = fly_segment(yp, 0.0, s.t2, s.a, &f.burn, &f.switches, times ? &rest : nullptr, samples, modes);
+  return f;
+}
+
+// The final-state miss in units of what the thrust can move over the span (a T², a T), so that the
+// residual's sensitivities to the scaled costates are of order one; and the relative SMD error.
+Eigen::VectorXd shooting_residual(const Setup& s, const BangBangFlight& f) {
+  const double span = s.t1 + s.t2;
+  Eigen::VectorXd r(7);
+  r.head<3>() = (f.y_f.head<3>() - s.xf.head<3>()) / (s.a * span * span);
+  r.segment<3>(3) = (f.y_f.segment<3>(3) - s.xf.tail<3>()) / (s.a * span);
+  r(6) = f.smd / s.smd_target - 1.0;
+  return r;
+}
+
+struct ShootingFunctor {
+  const Setup* s;
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    try {
+      f = shooting_residual(*s, fly_bang_bang(*s, x.head<6>(), x(6)));
+    } catch (const NumericalError&) {
+      return -1;
+    }
+    return 0;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) const {
+    Eigen::VectorXd f0(7), f1(7);
+    if ((*this)(x, f0) != 0) return -1;
+    jac.resize(7, 7);
+    for (int j = 0; j < 7; ++j) {
+      Eigen::VectorXd xx = x;
+      const double h = 1e-7 * std::max(1.0, std::abs(x(j)));
+      xx(j) += h;
+      if ((*this)(xx, f1) != 0) return -1;
+      jac.col(j) = (f1 - f0) / h;
+    }
+    return 0;
+  }
+};
+
+// ∫ ε dt over a converged smoothed solution: Simpson on each interval with ε at the Hermite midpoint.
+double smoothed_burn(const BvpProblem& bp, const BvpSolution& sol, const Smoothed& m) {
+  double total = 0.0;
+  for (int k = 0; k < static_cast<int>(sol.regions.size()); ++k) {
+    const BvpRegionMesh& r = sol.regions[k];
+    for (std::size_t i = 0; i + 1 < r.t.size(); ++i) {
+      const double h = r.t[i + 1] - r.t[i];
+      const VecXd ym = bvp_evaluate(bp, sol, k, r.t[i] + 0.5 * h);
+      total += h / 6.0 *
+               (m.throttle(r.y[i].segment<3>(9).norm()) + 4.0 * m.throttle(ym.segment<3>(9).norm()) +
+                m.throttle(r.y[i + 1].segment<3>(9).norm()));
+    }
+  }
+  return total;
+}
+
+}  // namespace
+
+FuelOptimalSolution solve_fuel_optimal_ptpm(const CamProblem& p, const EnergyOptimalSolution& eop,
+                                            const FuelOptimalOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (eop.method != "ptpm") throw InternalError("solve_fuel_optimal_ptpm: needs an energy-optimal PTPM seed");
+  if (!(o.a_max_mps2 > 0.0) || !std::isfinite(o.a_max_mps2)) {
+    throw InputError("", 0, "a-max", "the thrust acceleration must be positive");
+  }
+  FuelOptimalSolution sol;
+  sol.timing = eop.timing;
+  sol.a_max_mps2 = o.a_max_mps2;
+  const Setup s = setup_of(p, eop.timing, o.a_max_mps2);
+  sol.length_unit_m = s.u.length;
+  sol.time_unit_s = s.u.time;
+  sol.a_max_normalised = s.a;
+  sol.jump_scale = s.kappa;
+  sol.x0 = s.x0;
+  sol.eop_dv_mps = eop.dv_mps;
+  sol.eop_burn_time_s = eop.dv_mps / o.a_max_mps2;
+
+  // Step 1: the EOP primer |λ_v(t)| (a_c = −λ_v), sampled on both arcs, and the threshold.
+  const int per_arc = 2001;
+  std::vector<double> t_a, t_b;
+  for (int i = 0; i < per_arc; ++i) {
+    t_a.push_back(-s.t1 + s.t1 * i / (per_arc - 1));
+    t_b.push_back(s.t2 * i / (per_arc - 1));
+  }
+  t_a.back() = 0.0;
+  t_b.back() = s.t2;
+  Vec12d y0;
+  y0 << eop.x0, eop.lambda0;
+  const std::vector<Vec12d> arc_a = sample_arc(y0, -s.t1, 0.0, t_a);
+  Vec12d y_ca = arc_a.back();
+  y_ca.segment<3>(6) -= 2.0 * eop.nu * s.q * (y_ca.head<3>() - s.r_s);
+  const std::vector<Vec12d> arc_b = sample_arc(y_ca, 0.0, s.t2, t_b);
+  std::vector<double> tt, prim;
+  for (int i = 0; i < per_arc; ++i) {
+    tt.push_back(t_a[i]);
+    prim.push_back(arc_a[i].segment<3>(9).norm());
+  }
+  for (int i = 1; i < per_arc; ++i) {
+    tt.push_back(t_b[i]);
+    prim.push_back(arc_b[i].segment<3>(9).norm());
+  }
+  sol.bisection = bisect_switching_threshold(tt, prim, sol.eop_burn_time_s / s.u.time, o.burn_time_tolerance_s / s.u.time);
+  const double th = sol.bisection.threshold;
+
+  // Step 2: the smoothed two-region problem, seeded by the EOP scaled by the threshold.
+  auto model = std::make_shared<Smoothed>();
+  model->a = s.a;
+  model->rho = o.rho_start;
+  const BvpProblem bp = smoothed_problem(s, model);
+  BvpSolution guess;
+  guess.parameters = VecXd::Constant(1, 2.0 * eop.nu / (th * s.kappa));
+  const int stride = 20;  // 101 nodes per arc for the first mesh
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<double>& t = k == 0 ? t_a : t_b;
+    const std::vector<Vec12d>& y = k == 0 ? arc_a : arc_b;
+    BvpRegionMesh r;
+    for (int i = 0; i < per_arc; i += stride) {
+      r.t.push_back(t[i]);
+      VecXd v = y[i];
+      v.tail<6>() /= th;
+      r.y.push_back(v);
+    }
+    guess.regions.push_back(r);
+  }
+  BvpOptions bo;
+  bo.rel_tolerance = o.bvp_rel_tolerance;
+  bo.abs_tolerance = VecXd::Constant(12, o.bvp_abs_tolerance);
+  BvpSolution current = solve_bvp(bp, guess, bo);
+  sol.newton_iterations += current.newton_iterations;
+  double rho = o.rho_start;
+  if (!current.converged) {
+    sol.smoothed_message = "no smoothed solution at the starting rho: " + current.message;
+  } else {
+    double factor = 0.5;
+    bo.refine_guess_passes = 0;
+    while (rho > o.rho_end && sol.continuation_steps + sol.failed_continuation_steps < o.max_continuation_steps) {
+      const double trial = std::max(rho * factor, o.rho_end);
+      model->rho = trial;
+      const auto t_step = std::chrono::steady_clock::now();
+      BvpSolution next = solve_bvp(bp, current, bo);
+      sol.newton_iterations += next.newton_iterations;
+      if (std::getenv("SK_FOP_TRACE")) std::fprintf(stderr, "rho %.3e %s: %d intervals, %d newton, %d meshes, %.2f s (%s)\n", trial, next.converged ? "ok" : "FAIL", next.intervals(), next.newton_iterations, next.meshes, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count(), next.message.c_str());
+      if (next.converged) {
+        current = std::move(next);
+        rho = trial;
+        ++sol.continuation_steps;
+        factor = std::max(0.1, factor * factor);
+      } else {
+        ++sol.failed_continuation_steps;
+        factor = std::sqrt(factor);
+        if (factor > 0.99) break;
+      }
+    }
+    model->rho = rho;
+    sol.smoothed_converged = rho <= o.rho_end * (1.0 + 1e-12);
+    sol.smoothed_message = sol.smoothed_converged ? "reached the final rho" : "continuation stalled: " + current.message;
+  }
+  sol.rho = rho;
+  sol.mesh_intervals = current.intervals();
+  const Smoothed at_rho = *model;
+  sol.burn_time_smoothed_s = smoothed_burn(bp, current, at_rho) * s.u.time;
+  sol.dv_smoothed_mps = sol.burn_time_smoothed_s * o.a_max_mps2;
+  const Vec3d miss_s = current.regions[0].y.back().head<3>() - s.r_s;
+  sol.smd_tca_smoothed = miss_s.dot(s.q * miss_s);
+  Vec6d lambda = current.regions[0].y.front().tail<6>();
+  double nu = current.parameters(0);
+  const auto smoothed_end = std::chrono::steady_clock::now();
+  sol.cpu_smoothed_s = std::chrono::duration<double>(smoothed_end - start).count();
+
+  // Dani 2022 Table 3.3: the smoothed costates flown with the discontinuous control.
+  BangBangFlight f = fly_bang_bang(s, lambda, nu);
+  sol.smoothing_error_m = (f.y_f.head<3>() - s.xf.head<3>()).norm() * s.u.length;
+  sol.smoothing_error_mps = (f.y_f.segment<3>(3) - s.xf.tail<3>()).norm() * s.u.velocity();
+
+  // Step 3: shooting on the exact bang-bang problem, seeded by the smoothed solution.
+  if (o.refine_discontinuous && sol.smoothed_converged) {
+    sol.refined = true;
+    ShootingFunctor fun{&s};
+    Eigen::HybridNonLinearSolver<ShootingFunctor> solver(fun);
+    solver.parameters.xtol = 1e-12;
+    solver.parameters.maxfev = 200;
+    solver.parameters.factor = 0.1;  // a first trust region close to the smoothed seed
+    solver.useExternalScaling = false;
+    Eigen::VectorXd x(7);
+    x << lambda, nu;
+    sol.refine_status = static_cast<int>(solver.solve(x));
+    BangBangFlight fr;
+    bool ok = x.allFinite();
+    if (ok) {
+      try {
+        fr = fly_bang_bang(s, x.head<6>(), x(6));
+      } catch (const NumericalError&) {
+        ok = false;
+      }
+    }
+    if (ok) {
+      const Eigen::VectorXd r = shooting_residual(s, fr);
+      // Accept when the refined flight is better than the smoothed costates flown discontinuously.
+      const Eigen::VectorXd r0 = shooting_residual(s, f);
+      if (r.norm() < r0.norm()) {
+        lambda = x.head<6>();
+        nu = x(6);
+        f = fr;
+      }
+    }
+    sol.cpu_refine_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - smoothed_end).count();
+  }
+  sol.lambda0 = lambda;
+  sol.nu = nu;
+  sol.burn_time_s = f.burn * s.u.time;
+  sol.dv_mps = sol.burn_time_s * o.a_max_mps2;
+  for (double t : f.switches) sol.switch_times_s.push_back(t * s.u.time);
+  sol.smd_tca = f.smd;
+  sol.bplane_m = bplane_of_position(p, f.y_ca.head<3>() * s.u.length);
+  sol.state_tca << f.y_ca.head<3>() * s.u.length, f.y_ca.segment<3>(3) * s.u.velocity();
+  sol.reentry_position_error_m = (f.y_f.head<3>() - s.xf.head<3>()).norm() * s.u.length;
+  sol.reentry_velocity_error_mps = (f.y_f.segment<3>(3) - s.xf.tail<3>()).norm() * s.u.velocity();
+  // Acceptance (project choice): SMD within 0.1 % of SMD̄ and back within 10 m of the nominal state.
+  sol.refined_converged = sol.refined && std::abs(sol.smd_tca / p.smd_target - 1.0) <= 1e-3 &&
+                          sol.reentry_position_error_m <= 10.0;
+  sol.constraint_met = std::abs(sol.smd_tca / p.smd_target - 1.0) <= 1e-3 && sol.reentry_position_error_m <= 10.0;
+  return sol;
+}
+
+std::vector<ThrustSample> sample_thrust_fuel_optimal(const CamProblem& p, const FuelOptimalSolution& sol, int count) {
+  if (count < 2) throw InternalError("sample_thrust_fuel_optimal: at least two samples");
+  Setup s = setup_of(p, sol.timing, sol.a_max_mps2);
+  std::vector<double> times;
+  for (int i = 0; i < count; ++i) times.push_back(-s.t1 + (s.t1 + s.t2) * i / (count - 1));
+  times.back() = s.t2;
+  std::vector<Vec12d> ys;
+  std::vector<bool> modes;
+  fly_bang_bang(s, sol.lambda0, sol.nu, &times, &ys, &modes);
+  if (ys.size() != times.size()) throw InternalError("sample_thrust_fuel_optimal: samples lost");
+  std::vector<ThrustSample> out;
+  for (std::size_t i = 0; i < ys.size(); ++i) {
+    ThrustSample ts;
+    ts.t_s = times[i] * s.u.time;
+    ts.r = ys[i].head<3>() * s.u.length;
+    ts.v = ys[i].segment<3>(3) * s.u.velocity();
+    const Vec3d lv = ys[i].segment<3>(9);
+    ts.a_inertial = modes[i] ? Vec3d(-sol.a_max_mps2 * lv / lv.norm()) : Vec3d::Zero();
+    ts.a_rtn = conjunction::rtn_to_inertial(ts.r, ts.v).transpose() * ts.a_inertial;
+    out.push_back(ts);
+  }
+  return out;
+}
+
+TruthCheck truth_check_fuel_optimal(const CamProblem& p, const FuelOptimalSolution& sol, const Epoch& tca, int degree) {
+  // The force models and conventions of sk/cam/truth (truth_check), for a bang-bang profile: the
+  // thrust direction interpolated between dense samples (renormalised), on/off exactly at the
+  // design's switch times, and the integration restarted at every switch.
+  TruthCheck out;
+  out.model = "EGM96 " + std::to_string(degree) + "x" + std::to_string(degree) + ", Sun and Moon (Meeus), no drag or SRP";
+  Dynamics d;
+  d.reference_epoch = tca;
+  d.earth_rotation = std::make_shared<const EarthRotation>(tca - sol.timing.t1_s - 86400.0,
+                                                           tca + sol.timing.t2_s + 86400.0, EarthOrientationSource());
+  d.ephemeris = std::shared_ptr<const SunMoonEphemeris>(make_meeus_ephemeris());
+  d.spacecraft.mass = 1000.0;
+  ForceSelection fs;
+  fs.gravity_field = std::make_shared<const SphericalHarmonicGravity>(default_gravity_model(), degree, degree);
+  fs.sun = true;
+  fs.moon = true;
+  add_forces(d, fs);
+  validate(d);
+
+  const int n = 20001;
+  const std::vector<ThrustSample> prof = sample_thrust_fuel_optimal(p, sol, n);
+  const Setup s = setup_of(p, sol.timing, sol.a_max_mps2);
+  // Directions from the costates everywhere (also off the burns) for interpolation.
+  std::vector<double> times;
+  for (const auto& x : prof) times.push_back(x.t_s / s.u.time);
+  std::vector<Vec12d> ys;
+  std::vector<bool> modes;
+  fly_bang_bang(s, sol.lambda0, sol.nu, &times, &ys, &modes);
+  const double t0 = prof.front().t_s, t1 = prof.back().t_s, dt = (t1 - t0) / (n - 1);
+  const auto direction = [&](double t) -> Vec3d {
+    const double x = std::clamp((t - t0) / dt, 0.0, double(n - 1) - 1e-9);
+    const int i = static_cast<int>(x);
+    const double w = x - i;
+    const Vec3d l = (1.0 - w) * ys[i].segment<3>(9) + w * ys[i + 1].segment<3>(9);
+    return -l / l.norm();
+  };
+  // Switch edges in seconds from TCA, with the mode after each.
+  std::vector<double> edges = {t0};
+  for (double t : sol.switch_times_s) edges.push_back(t);
+  edges.push_back(t1);
+  bool on = modes.front();
+  propagate::AdaptiveSettings st;
+  st.abs_tol = 1e-6;
+  st.rel_tol = 1e-13;
+  st.initial_step = 30.0;
+  st.max_step = 60.0;
+  const auto rhs = [&](double t, const Vec6d& x, bool thrust) {
+    Vec6d dx;
+    dx.head<3>() = x.tail<3>();
+    dx.tail<3>() = acceleration(d, environment_at(d, t), x.head<3>(), x.tail<3>(), d.spacecraft.mass) +
+                   (thrust ? Vec3d(sol.a_max_mps2 * direction(t)) : Vec3d::Zero());
+    return dx;
+  };
+  Vec6d x_ca;
+  x_ca << p.geometry.r_primary, p.geometry.v_primary;
+  const auto free = [&](double t, const Vec6d& x) { return rhs(t, x, false); };
+  Vec6d x = integrate<Vec6d>(free, 0.0, x_ca, t0, st);
+  Vec6d xm_ca = x_ca;
+  bool have_ca = false;
+  for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
+    const double a = edges[e], b = edges[e + 1];
+    const auto seg = [&, on](double t, const Vec6d& y) { return rhs(t, y, on); };
+    if (!have_ca && a <= 0.0 && b >= 0.0) {
+      xm_ca = integrate<Vec6d>(seg, a, x, 0.0, st);
+      have_ca = true;
+      x = integrate<Vec6d>(seg, 0.0, xm_ca, b, st);
+    } else {
+      x = integrate<Vec6d>(seg, a, x, b, st);
+    }
+    on = !on;
+  }
+  const Vec6d xf_free = integrate<Vec6d>(free, 0.0, x_ca, t1, st);
+  out.state_gap_tca_m = (xm_ca.head<3>() - sol.state_tca.head<3>()).norm();
+  out.reentry_gap_m = (x.head<3>() - xf_free.head<3>()).norm();
+  out.after = assess_after(p, xm_ca);
+  return out;
+}
+
+}  // namespace sk::cam
