@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "sk/cam/fuel_optimal.hpp"  // [fop] issue #15 item 5
 #include "sk/cam/grid.hpp"
 #include "sk/cam/truth.hpp"
 #include "sk/conjunction/assess.hpp"
@@ -32,6 +33,7 @@ namespace {
 struct CamArgs {
   std::string file;
   std::string method = "ptpm";
+  std::string objective = "energy";  // [fop] or "fuel": the fuel-optimal manoeuvre at the grid's minimum
   std::string pc_limit = "1e-6";
   std::string a_max = "1.5e-5";  // Dani 2022 §3.3, LEO
   std::string linearisations = "1";
@@ -116,6 +118,14 @@ void run_design(const CamArgs& a) {
   if (a.method != "ptpm" && a.method != "ptom") {
     throw InputError(fmt::format("option --method '{}': choose ptpm or ptom", printable(a.method, 80)));
   }
+  // [fop] issue #15 item 5
+  if (a.objective != "energy" && a.objective != "fuel") {
+    throw InputError(fmt::format("option --objective '{}': choose energy or fuel", printable(a.objective, 80)));
+  }
+  if (a.objective == "fuel" && a.method != "ptpm") {
+    throw InputError("option --objective 'fuel': the fuel-optimal manoeuvre needs --method ptpm");
+  }
+  // [/fop]
   const double pc_limit = parse_number(a.pc_limit, "--pc-limit", 0.0, 0.5, "expected a probability in (0, 0.5]");
   const double a_max = parse_number(a.a_max, "--a-max", 0.0, 1.0, "expected an acceleration in (0, 1] m/s^2");
   const double nlin = parse_number(a.linearisations, "--linearisations", 0.0, 10.0, "expected a whole number 1 to 10");
@@ -153,8 +163,22 @@ void run_design(const CamArgs& a) {
   const cam::GridResult grid = cam::run_grid(problem, grid_options);
   if (grid.best < 0) throw NumericalError("cam design: no grid point met the constraint");
   const cam::EnergyOptimalSolution& best = grid.points[grid.best];
-  const cam::AfterAssessment after = cam::assess_after(problem, best.state_tca);
-  const std::vector<cam::ThrustSample> thrust = cam::sample_thrust(problem, best, 1001);
+  // [fop] issue #15 item 5: with --objective fuel the fuel-optimal manoeuvre (Dani 2022 §3.3) seeded
+  // by the energy-optimal one at the grid's minimum replaces it in every output.
+  std::optional<cam::FuelOptimalSolution> fop;
+  if (a.objective == "fuel") {
+    cam::FuelOptimalOptions fo;
+    fo.a_max_mps2 = a_max;
+    fop = cam::solve_fuel_optimal_ptpm(problem, best, fo);
+    if (!fop->constraint_met) throw NumericalError("cam design: the fuel-optimal manoeuvre did not converge");
+  }
+  const Vec6d state_tca = fop ? fop->state_tca : best.state_tca;
+  const double dv_total = fop ? fop->dv_mps : best.dv_mps;
+  const double reentry_error = fop ? fop->reentry_position_error_m : best.reentry_position_error_m;
+  // [/fop]
+  const cam::AfterAssessment after = cam::assess_after(problem, state_tca);
+  const std::vector<cam::ThrustSample> thrust =
+      fop ? cam::sample_thrust_fuel_optimal(problem, *fop, 1001) : cam::sample_thrust(problem, best, 1001);
   double peak = 0.0;
   for (const auto& s : thrust) peak = std::max(peak, s.a_inertial.norm());
 
@@ -179,7 +203,7 @@ void run_design(const CamArgs& a) {
   const Epoch start = tca - best.timing.t1_s, end = tca + best.timing.t2_s;
   std::string maneuvers_csv = "start_utc,end_utc,duration_s,dv_mps,method,dtheta1_deg,dtheta2_deg,peak_acceleration_mps2\n";
   maneuvers_csv += fmt::format("{},{},{:.6f},{:.9g},{},{:.6g},{:.6g},{:.6e}\n", start.to_iso(), end.to_iso(),
-                               best.timing.t1_s + best.timing.t2_s, best.dv_mps, best.method,
+                               best.timing.t1_s + best.timing.t2_s, dv_total, best.method,
                                best.timing.dtheta1 / constants::deg, best.timing.dtheta2 / constants::deg, peak);
 
   nlohmann::json j;
@@ -199,12 +223,14 @@ void run_design(const CamArgs& a) {
   j["pc_method"] = "chan (Dani 2022 Eq. 2.10, m = 3)";
   j["miss_distance_after_m"] = after.miss_m;
   j["smd_design_fixed_bplane"] = best.smd_tca;
-  j["dv_total_mps"] = best.dv_mps;
+  j["dv_total_mps"] = dv_total;
+  j["objective"] = a.objective;  // [fop]
+  j["dv_energy_optimal_mps"] = best.dv_mps;  // [fop]
   j["dtheta1_deg"] = best.timing.dtheta1 / constants::deg;
   j["dtheta2_deg"] = best.timing.dtheta2 / constants::deg;
   j["maneuver_start_utc"] = start.to_iso();
   j["maneuver_end_utc"] = end.to_iso();
-  j["reentry_error_m"] = best.reentry_position_error_m;
+  j["reentry_error_m"] = reentry_error;
   j["linearisations"] = best.linearisations;
   j["peak_acceleration_mps2"] = peak;
   j["a_max_mps2"] = a_max;
@@ -213,7 +239,23 @@ void run_design(const CamArgs& a) {
   j["burn_time_at_a_max_s"] = best.dv_mps / a_max;
   j["grid_points"] = grid.points.size();
   // Issue #15 item 8: the same manoeuvre flown in the project's force models.
-  const cam::TruthCheck truth = cam::truth_check(problem, best, tca);
+  const cam::TruthCheck truth =
+      fop ? cam::truth_check_fuel_optimal(problem, *fop, tca) : cam::truth_check(problem, best, tca);
+  if (fop) {  // [fop]
+    j["fuel_optimal"] = {{"a_max_mps2", fop->a_max_mps2},
+                         {"burn_time_s", fop->burn_time_s},
+                         {"switch_times_from_tca_s", fop->switch_times_s},
+                         {"eop_burn_time_target_s", fop->eop_burn_time_s},
+                         {"rho_final", fop->rho},
+                         {"continuation_steps", fop->continuation_steps},
+                         {"mesh_intervals", fop->mesh_intervals},
+                         {"dv_smoothed_mps", fop->dv_smoothed_mps},
+                         {"smoothing_error_m", fop->smoothing_error_m},
+                         {"refined", fop->refined_converged},
+                         {"smd_design_fixed_bplane", fop->smd_tca},
+                         {"cpu_smoothed_s", fop->cpu_smoothed_s},
+                         {"cpu_refine_s", fop->cpu_refine_s}};
+  }
   j["truth"] = {{"model", truth.model},
                 {"state_gap_at_tca_m", truth.state_gap_tca_m},
                 {"reentry_gap_m", truth.reentry_gap_m},
@@ -228,7 +270,7 @@ void run_design(const CamArgs& a) {
   out.write_file("summary.json", j.dump(2) + "\n");
   out.commit();
   fmt::print("{}: {} dv {:.4f} m/s over {:.0f} s, Pc {:.3e} -> {:.3e} (SMD {:.3f} -> {:.3f}); results written to {}\n",
-             cdm.source, best.method, best.dv_mps, best.timing.t1_s + best.timing.t2_s, before.pc.at("chan"),
+             cdm.source, best.method, dv_total, best.timing.t1_s + best.timing.t2_s, before.pc.at("chan"),
              after.pc_chan, problem.smd_before, after.smd, a.output);
 }
 
@@ -242,6 +284,9 @@ void register_cam(CLI::App& app) {
   design->add_option("file", args->file, "CDM file (KVN or XML)")->required();
   design->add_option("--method", args->method, "ptpm (back to the nominal state) or ptom (back to the nominal orbit)")
       ->capture_default_str();
+  design->add_option("--objective", args->objective,
+                     "energy (Dani 2022's analytic EOP) or fuel (bang-bang at --a-max, PTPM, at the grid's minimum)")
+      ->capture_default_str();  // [fop]
   design->add_option("--pc-limit", args->pc_limit, "probability to reach at TCA (Chan, m = 3)")->capture_default_str();
   design->add_option("--a-max", args->a_max, "thruster acceleration in m/s^2 (reported against the profile)")
       ->capture_default_str();

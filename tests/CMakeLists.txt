@@ -151,6 +151,26 @@ foreach(bad IN ITEMS "method|--method;bogus|option --method 'bogus': choose ptpm
            ${opt} ${val} -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
   set_tests_properties(cli.cam.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "input error: ${msg}")
 endforeach()
+# [fop] issue #15 item 5: --objective fuel, the bang-bang manoeuvre at the grid's minimum (Dani 2022
+# §3.3): cheaper than the energy-optimal 0.1143 m/s of the same grid, Pc 1e-6 after; and its refusals.
+add_test(NAME cli.cam.design_fuel COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-leo-event1.cdm
+         --objective fuel --dtheta1 3 --dtheta2 1 -o ${CMAKE_BINARY_DIR}/cli-cam-design-fuel)
+set_tests_properties(cli.cam.design_fuel PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "ptpm dv 0\\.08[0-9]+ m/s over 24253 s, Pc 1\\.384e-01 -> 1\\.000e-06 .*results written")
+foreach(bad IN ITEMS "objective|--objective,bogus|input error: option --objective 'bogus': choose energy or fuel"
+                     "objective_nan|--objective,nan|input error: option --objective 'nan': choose energy or fuel"
+                     "objective_ptom|--objective,fuel,--method,ptom|input error: option --objective 'fuel': the fuel-optimal manoeuvre needs --method ptpm"
+                     "objective_amax|--objective,fuel,--a-max,1e-7,--dtheta1,3,--dtheta2,1|error: fuel-optimal manoeuvre: a_max 1e-07 m/s.2 cannot give the energy-optimal dv 0.114327 m/s within the 24253.2 s manoeuvre .it needs 1143269.1 s of thrust.")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 args)
+  list(GET parts 2 msg)
+  string(REPLACE "," ";" args "${args}")
+  add_test(NAME cli.cam.bad_${name} COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-leo-event1.cdm
+           ${args} -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
+  set_tests_properties(cli.cam.bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${msg}")
+endforeach()
+# [/fop]
 add_test(NAME cli.cam.bad_cdm COMMAND stationkeep cam design ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDM-missing-TCA.txt
          -o ${CMAKE_BINARY_DIR}/cli-cam-bad)
 set_tests_properties(cli.cam.bad_cdm PROPERTIES LABELS unit

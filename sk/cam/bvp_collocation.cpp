@@ -4,8 +4,6 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "sk/core/error.hpp"
@@ -252,7 +250,6 @@ bool newton(const BvpProblem& p, std::vector<BvpRegionMesh>& regions, VecXd& par
       lambda *= 0.5;
     }
     const double step = (lambda * dz).lpNorm<Eigen::Infinity>();
-    if (std::getenv("SK_BVP_TRACE")) std::fprintf(stderr, "  newton %d: |F| %.3e -> %.3e (max %.3e at %d), lambda %.3g, step %.3e\n", it, fnorm, fnn, fn.lpNorm<Eigen::Infinity>(), [&]{ Eigen::Index i; fn.cwiseAbs().maxCoeff(&i); return int(i); }(), lambda, step);
     const double size = 1.0 + z.lpNorm<Eigen::Infinity>();
     if (!accepted) {
       // At the rounding floor the residual cannot decrease any more: a step already negligible is

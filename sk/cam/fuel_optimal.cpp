@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <unsupported/Eigen/NonLinearOptimization>
 
@@ -137,7 +136,6 @@ BvpProblem smoothed_problem(const Setup& s, const std::shared_ptr<Smoothed>& mod
   p.breakpoints = {-s.t1, 0.0, s.t2};
   p.rhs = [model](int, double, const VecXd& y, const VecXd&) { return model->rhs(y); };
   p.jacobian = [model](int, double, const VecXd& y, const VecXd&, MatXd& jy, MatXd&) { model->jacobian(y, jy); };
-  if (std::getenv("SK_FOP_FDJAC")) p.jacobian = nullptr;
   p.conditions = [s](const std::vector<VecXd>& ya, const std::vector<VecXd>& yb, const VecXd& nu) {
     VecXd g(25);
     const Vec3d miss = yb[0].head<3>() - s.r_s;
@@ -360,6 +358,14 @@ FuelOptimalSolution solve_fuel_optimal_ptpm(const CamProblem& p, const EnergyOpt
     tt.push_back(t_b[i]);
     prim.push_back(arc_b[i].segment<3>(9).norm());
   }
+  if (!(sol.eop_burn_time_s < eop.timing.t1_s + eop.timing.t2_s)) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "fuel-optimal manoeuvre: a_max %g m/s^2 cannot give the energy-optimal dv %.6g m/s within the "
+                  "%.1f s manoeuvre (it needs %.1f s of thrust)",
+                  o.a_max_mps2, eop.dv_mps, eop.timing.t1_s + eop.timing.t2_s, sol.eop_burn_time_s);
+    throw NumericalError(msg);
+  }
   sol.bisection = bisect_switching_threshold(tt, prim, sol.eop_burn_time_s / s.u.time, o.burn_time_tolerance_s / s.u.time);
   const double th = sol.bisection.threshold;
 
@@ -393,14 +399,11 @@ FuelOptimalSolution solve_fuel_optimal_ptpm(const CamProblem& p, const EnergyOpt
     sol.smoothed_message = "no smoothed solution at the starting rho: " + current.message;
   } else {
     double factor = 0.5;
-    bo.refine_guess_passes = 0;
     while (rho > o.rho_end && sol.continuation_steps + sol.failed_continuation_steps < o.max_continuation_steps) {
       const double trial = std::max(rho * factor, o.rho_end);
       model->rho = trial;
-      const auto t_step = std::chrono::steady_clock::now();
       BvpSolution next = solve_bvp(bp, current, bo);
       sol.newton_iterations += next.newton_iterations;
-      if (std::getenv("SK_FOP_TRACE")) std::fprintf(stderr, "rho %.3e %s: %d intervals, %d newton, %d meshes, %.2f s (%s)\n", trial, next.converged ? "ok" : "FAIL", next.intervals(), next.newton_iterations, next.meshes, std::chrono::duration<double>(std::chrono::steady_clock::now() - t_step).count(), next.message.c_str());
       if (next.converged) {
         current = std::move(next);
         rho = trial;

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include "leo_event1.hpp"
@@ -41,25 +40,54 @@ TEST(CamFopBisection, ThresholdOfASinePrimerMatchesTheClosedForm) {
   EXPECT_THROW(bisect_switching_threshold(t, s, 4.0, 1e-9), NumericalError);
 }
 
-TEST(CamFop, LeoMinimumPoint) {
-  const EnergyOptimalSolution eop = solve_ptpm(problem(), std::atof(std::getenv("SK_FOP_D1") ? std::getenv("SK_FOP_D1") : "3") * constants::two_pi, std::atof(std::getenv("SK_FOP_D2") ? std::getenv("SK_FOP_D2") : "1") * constants::two_pi);
+// One LEO point, 1.5 revolutions before TCA and 0.5 after, at a_max = 5e-5 m/s² (the thesis'
+// 1.5e-5 m/s² cannot deliver this point's EOP Δv within its span; the LEO grid at 1.5e-5 is in
+// tests/validation/cam_fop_leo.cpp).
+TEST(CamFop, SmoothedAndRefinedBangBangMeetTheConstraintAndCostLessThanTheEop) {
+  const EnergyOptimalSolution eop = solve_ptpm(problem(), 1.5 * constants::two_pi, 0.5 * constants::two_pi);
   ASSERT_TRUE(eop.constraint_met);
   FuelOptimalOptions fo;
-  if (const char* a = std::getenv("SK_FOP_AMAX")) fo.a_max_mps2 = std::atof(a);
-  if (const char* a = std::getenv("SK_FOP_RHO0")) fo.rho_start = std::atof(a);
-  if (const char* a = std::getenv("SK_FOP_TOL")) fo.bvp_rel_tolerance = std::atof(a);
-  if (const char* a = std::getenv("SK_FOP_ATOL")) fo.bvp_abs_tolerance = std::atof(a);
+  fo.a_max_mps2 = 5e-5;
   const FuelOptimalSolution f = solve_fuel_optimal_ptpm(problem(), eop, fo);
-  std::printf("EOP dv %.6f m/s (burn %.1f s), threshold it %d burn %.1f s\n", eop.dv_mps, f.eop_burn_time_s,
-              f.bisection.iterations, f.bisection.burn_time * f.time_unit_s);
-  std::printf("smoothed: %s rho %.2e steps %d failed %d intervals %d newton %d dv %.6f burn %.1f SMD %.4f cpu %.2f s\n",
+  std::printf("EOP dv %.6f m/s -> burn target %.1f s (bisection %d iterations, %.1f s)\n", eop.dv_mps,
+              f.eop_burn_time_s, f.bisection.iterations, f.bisection.burn_time * f.time_unit_s);
+  std::printf("smoothed: %s, rho %.1e in %d steps (%d failed), %d intervals, %d Newton, dv %.6f m/s, burn %.1f s, "
+              "SMD %.4f, %.2f s\n",
               f.smoothed_message.c_str(), f.rho, f.continuation_steps, f.failed_continuation_steps, f.mesh_intervals,
               f.newton_iterations, f.dv_smoothed_mps, f.burn_time_smoothed_s, f.smd_tca_smoothed, f.cpu_smoothed_s);
-  std::printf("smoothing error %.3f m %.6f m/s; refined status %d dv %.6f burn %.1f SMD %.5f reentry %.3g m, %zu switches, cpu %.2f s\n",
-              f.smoothing_error_m, f.smoothing_error_mps, f.refine_status, f.dv_mps, f.burn_time_s, f.smd_tca,
+  std::printf("smoothed costates flown bang-bang: %.3f m, %.5f m/s off at re-entry; refined: dv %.6f m/s, burn "
+              "%.1f s, SMD %.5f, re-entry %.3g m, %zu switches, %.2f s\n",
+              f.smoothing_error_m, f.smoothing_error_mps, f.dv_mps, f.burn_time_s, f.smd_tca,
               f.reentry_position_error_m, f.switch_times_s.size(), f.cpu_refine_s);
-  EXPECT_TRUE(f.smoothed_converged);
-  EXPECT_TRUE(f.refined_converged);
+  // Step 1: the threshold gives the EOP-equivalent burn time within Δt_tol.
+  ASSERT_TRUE(f.bisection.converged);
+  EXPECT_NEAR(f.bisection.burn_time * f.time_unit_s, eop.dv_mps / fo.a_max_mps2, fo.burn_time_tolerance_s);
+  // Step 2: the continuation reached ρ = 1e-4 and the smoothed solution meets the SMD condition.
+  ASSERT_TRUE(f.smoothed_converged) << f.smoothed_message;
+  EXPECT_DOUBLE_EQ(f.rho, 1e-4);
+  EXPECT_NEAR(f.smd_tca_smoothed / problem().smd_target, 1.0, 1e-6);
+  // Step 3: the exact bang-bang flight is on the SMD̄ ellipse (active constraint) and back on the
+  // unmanoeuvred state: 1e-6 of SMD̄ and 1 m are far below the smoothing error it corrects.
+  ASSERT_TRUE(f.refined_converged);
+  EXPECT_NEAR(f.smd_tca / problem().smd_target, 1.0, 1e-6);
+  EXPECT_LT(f.reentry_position_error_m, 1.0);
+  EXPECT_GT(f.smoothing_error_m, 10.0 * f.reentry_position_error_m);
+  // Smoothed and exact Δv differ by the thin transition layers only: within 2 %.
+  EXPECT_NEAR(f.dv_smoothed_mps / f.dv_mps, 1.0, 0.02);
+  // Dani 2022 Fig. 3.9: cheaper than the energy-optimal manoeuvre (with the tanh sign inverted the
+  // thrust would be on where the primer is small and the Δv would not fall).
+  EXPECT_LT(f.dv_mps, eop.dv_mps);
+  // Bang-bang: every sample of the profile is off or at a_max, along −λ_v.
+  const std::vector<ThrustSample> prof = sample_thrust_fuel_optimal(problem(), f, 2001);
+  int on = 0;
+  for (const auto& x : prof) {
+    const double a = x.a_inertial.norm();
+    EXPECT_TRUE(a == 0.0 || std::abs(a - fo.a_max_mps2) < 1e-15) << a;
+    on += a > 0.0;
+  }
+  // The sampled duty cycle matches the burn time (2001 samples: ±1 sample per switch).
+  const double span = f.timing.t1_s + f.timing.t2_s;
+  EXPECT_NEAR(on * span / 2000.0, f.burn_time_s, (f.switch_times_s.size() + 1) * span / 2000.0);
 }
 
 }  // namespace
