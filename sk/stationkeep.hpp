@@ -124,7 +124,9 @@
 #include "sk/leo/reference_orbit.hpp"
 
 // cam: low-thrust collision-avoidance manoeuvres (Dani 2022)
+#include "sk/cam/bvp_collocation.hpp"  // [fop]
 #include "sk/cam/flow.hpp"
+#include "sk/cam/fuel_optimal.hpp"  // [fop]
 #include "sk/cam/gauss.hpp"
 #include "sk/cam/geo_target.hpp"
 #include "sk/cam/grid.hpp"

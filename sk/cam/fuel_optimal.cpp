@@ -392,9 +392,18 @@ FuelOptimalSolution solve_fuel_optimal_ptpm(const CamProblem& p, const EnergyOpt
   BvpOptions bo;
   bo.rel_tolerance = o.bvp_rel_tolerance;
   bo.abs_tolerance = VecXd::Constant(12, o.bvp_abs_tolerance);
-  BvpSolution current = solve_bvp(bp, guess, bo);
-  sol.newton_iterations += current.newton_iterations;
+  // At a high a_max the ρ = 1 problem (throttle ~½ everywhere) is far from the EOP seed: the start
+  // falls back to ρ/10 and ρ/100, closer to the bang-bang structure the threshold was chosen for.
   double rho = o.rho_start;
+  BvpSolution current;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    model->rho = rho;
+    current = solve_bvp(bp, guess, bo);
+    sol.newton_iterations += current.newton_iterations;
+    if (current.converged || rho * 0.1 < o.rho_end) break;
+    rho *= 0.1;
+    ++sol.failed_continuation_steps;
+  }
   if (!current.converged) {
     sol.smoothed_message = "no smoothed solution at the starting rho: " + current.message;
   } else {
