@@ -583,10 +583,18 @@ sim::ConjunctionSettings parse_conjunctions(StrictTable t, const std::string& ba
   c.hard_body_radius = t.bounded("hard_body_radius_m", 20.0, 0.0, conjunction::max_hard_body_radius_m, true);
   c.pc_threshold = t.bounded("pc_threshold", 1e-4, 0.0, 1.0, true, true);
   c.method = t.choice("method", "foster", {"foster", "chan", "alfano", "patera"});
-  c.screen_fleet = t.boolean("screen_fleet", true);
+  c.avoidance = t.choice("avoidance", "none", {"none", "geo", "ptpm", "ptom"});
+  c.avoidance_pc_limit = t.bounded("avoidance_pc_limit", 1e-6, 0.0, 0.1, true);
+  if (c.avoidance_pc_limit >= c.pc_threshold)
+    t.fail("avoidance_pc_limit", "must lie below pc_threshold (the design must leave the conjunction below it)");
+  c.avoidance_max_acceleration = t.bounded("avoidance_max_acceleration_mps2", 6.7e-5, 0.0, 1.0, true);
+  c.avoidance_isp = t.bounded("avoidance_isp_s", 0.0, 0.0, 1e5);
+  if (c.avoidance == "geo")
+    for (const sim::SatelliteScenario& sat : s.satellites)
+      if (!sat.slot) t.fail("avoidance", "\"geo\" needs every satellite's slot (" + sat.name + " has none)");
   const std::vector<std::string> files = t.strings("catalogue");
-  if (files.empty() && !(c.screen_fleet && s.satellites.size() > 1))
-    t.fail("catalogue", "no catalogue file (and no fleet to screen): give one or more TLE, OMM or OEM files");
+  if (files.empty())
+    t.fail("catalogue", "no catalogue file: give one or more TLE, OMM or OEM files");
   t.finish();  // every key checked before any file is read
   io::CatalogueSpan span;
   span.start = s.epoch - day;

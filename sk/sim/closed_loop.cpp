@@ -8,7 +8,9 @@
 #include <limits>
 #include <memory>
 
+#include "sk/cam/avoidance.hpp"
 #include "sk/core/constants.hpp"
+#include "sk/core/frames.hpp"
 #include "sk/collocation/relative_windows.hpp"
 #include "sk/core/error.hpp"
 #include "sk/geo/slot_frame.hpp"
@@ -70,6 +72,15 @@ struct SatelliteLoop {
   double followers_look_ahead = -1.0;  // leaders: the longest look-ahead of their followers (< 0: none)
   std::shared_ptr<const maneuver::TrajectoryPrediction> prediction;
   const geo::SlotFrame* frame = nullptr;
+  // Conjunctions: the avoidance manoeuvres merged into earlier plans (their burns are queued in the
+  // truth; later plans keep their windows free and their predictions include them).
+  struct Avoidance {
+    Epoch designed, start, end, tca;
+    std::string object_name, object_id;
+    std::vector<maneuver::Burn> burns;
+  };
+  std::vector<Avoidance> avoidances;
+  const geo::Slot* slot = nullptr;
 };
 
 void add_summary_warnings(const SatelliteScenario& sat, SatelliteResults& out) {
@@ -226,29 +237,159 @@ void update_followers(const Scenario& scenario, const std::vector<SatelliteLoop>
 }
 
 // The conjunction pipeline after a plan (sk/sim/conjunction_pipeline.hpp): the plan's predicted
-// trajectory screened and assessed; above the threshold, the record says what was done.
-void screen_plan(const Scenario& scenario, std::size_t i, const SatelliteLoop& l, const maneuver::PlanningContext& context,
+// trajectory screened and assessed; above the threshold, an avoidance manoeuvre designed
+// (sk/cam/avoidance.hpp) and merged into the plan: the plan's burns inside the manoeuvre's window are
+// dropped (for "geo" the design already holds the station-keeping correction) and its burns added.
+// Later plans keep that window free and predict with its remaining burns.
+void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, const maneuver::PlanningContext& context,
                  maneuver::ManeuverPlan& plan, SatelliteResults& res) {
   const ConjunctionSettings& cs = *scenario.conjunctions;
   const SatelliteScenario& sat = scenario.satellites[i];
-  const Epoch until = std::min(context.epoch + cs.look_ahead, scenario.end() + cs.look_ahead);
-  const auto prediction = l.predictor->predict(context.epoch, context.estimated_state, context.mass, until, plan.burns);
+  const Epoch now = context.epoch;
+  auto inside = [](const maneuver::Burn& b, const Epoch& from, const Epoch& to) {
+    return b.start < to && b.end() > from;
+  };
+  auto drop_inside = [&](const Epoch& from, const Epoch& to) {
+    const auto n = plan.burns.size();
+    plan.burns.erase(std::remove_if(plan.burns.begin(), plan.burns.end(),
+                                    [&](const maneuver::Burn& b) { return inside(b, from, to); }),
+                     plan.burns.end());
+    return n - plan.burns.size();
+  };
+  // What the truth will still execute of earlier avoidances (a burn under way: its remainder).
+  auto pending_burns = [&]() {
+    std::vector<maneuver::Burn> out;
+    for (const auto& a : l.avoidances)
+      for (maneuver::Burn b : a.burns) {
+        if (b.end() <= now + 1e-6) continue;
+        if (b.start < now) {
+          const double done = now - b.start;
+          b.delta_v *= (b.duration - done) / b.duration;
+          b.duration -= done;
+          b.start = now;
+        }
+        out.push_back(b);
+      }
+    return out;
+  };
+  // "geo" holds the station-keeping correction of its window (Dani 2022 ch. 4): the planner's own
+  // burns there are dropped. "ptpm"/"ptom" bring the satellite back to its unmanoeuvred trajectory
+  // (§3.1, §3.4): the planner's burns are kept and superposed, and every later screening predicts
+  // with both.
+  const bool replaces_station_keeping = cs.avoidance == "geo";
+  if (replaces_station_keeping)
+    for (const auto& a : l.avoidances)
+      if (a.end > now) drop_inside(now, a.end);
+  auto predict = [&](const std::vector<maneuver::Burn>& plan_burns) {
+    std::vector<maneuver::Burn> burns = plan_burns;
+    for (const auto& b : pending_burns()) burns.push_back(b);
+    std::sort(burns.begin(), burns.end(), [](const auto& x, const auto& y) { return x.start < y.start; });
+    return l.predictor->predict(now, context.estimated_state, context.mass, now + cs.look_ahead, burns);
+  };
+  const auto prediction = predict(plan.burns);
   // The operator's uncertainty of the estimate: the orbit-determination model's covariance, or
   // with perfect orbit determination (the truth as estimate) de Bruijn 2017 Table 2.5's all the same.
   const Mat6d covariance = sat.orbit_determination.model == OrbitDeterminationModel::perfect
                                ? table_2_5_od_covariance()
                                : sat.orbit_determination.covariance_rtn;
-  std::vector<ConjunctionRecord> records = detail::screen_prediction(cs, sat.name, sat.object_id, context.epoch,
-                                                                     prediction, context.estimated_state, covariance);
+  std::vector<ConjunctionRecord> records =
+      detail::screen_prediction(cs, sat.name, sat.object_id, now, prediction, context.estimated_state, covariance);
   for (ConjunctionRecord& r : records) {
-    if (r.above_threshold) {
-      r.action = "above threshold: no avoidance manoeuvre designed";
-      res.warnings.push_back(fmt::format(
-          "conjunction with {} ({}) at {} UTC: Pc {:.3g} ({}) above the threshold {:.3g}, miss {:.0f} m "
-          "(screened {} UTC); no avoidance manoeuvre was designed",
-          r.object.name, r.object.id, r.approach.tca.to_iso(TimeScale::UTC, 3), r.pc, r.method, cs.pc_threshold,
-          r.approach.miss_distance_m, context.epoch.to_iso(TimeScale::UTC, 0)));
+    if (!r.above_threshold) {
+      res.conjunctions.push_back(std::move(r));
+      continue;
     }
+    const std::string what = fmt::format("conjunction with {} ({}) at {} UTC: Pc {:.3g} ({}) above the threshold {:.3g}, "
+                                         "miss {:.0f} m (screened {} UTC)",
+                                         r.object.name, r.object.id, r.approach.tca.to_iso(TimeScale::UTC, 3), r.pc,
+                                         r.method, cs.pc_threshold, r.approach.miss_distance_m, now.to_iso(TimeScale::UTC, 0));
+    const auto earlier = std::find_if(l.avoidances.begin(), l.avoidances.end(), [&](const auto& a) {
+      return a.object_id == r.object.id && a.object_name == r.object.name && std::abs(a.tca - r.approach.tca) < 3600.0;
+    });
+    if (earlier != l.avoidances.end()) {
+      r.action = "avoidance of " + earlier->designed.to_iso(TimeScale::UTC, 0) + " UTC under way";
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
+    if (cs.avoidance == "none") {
+      r.action = "above threshold: no avoidance (avoidance = \"none\")";
+      res.warnings.push_back(what + "; no avoidance manoeuvre was designed (avoidance = \"none\")");
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
+    cam::AvoidanceRequest q;
+    q.method = cs.avoidance;
+    q.tca = r.approach.tca;
+    q.geometry.r_primary = r.approach.primary_state.head<3>();
+    q.geometry.v_primary = r.approach.primary_state.tail<3>();
+    q.geometry.r_secondary = r.approach.secondary_state.head<3>();
+    q.geometry.v_secondary = r.approach.secondary_state.tail<3>();
+    q.geometry.covariance_primary_rtn = r.satellite_covariance.rtn.topLeftCorner<3, 3>();
+    q.geometry.covariance_secondary_rtn = r.object_covariance.rtn.topLeftCorner<3, 3>();
+    q.geometry.hard_body_radius = cs.hard_body_radius;
+    q.pc_limit = cs.avoidance_pc_limit;
+    q.max_acceleration = cs.avoidance_max_acceleration;
+    q.mass_kg = context.mass;
+    q.thruster = static_cast<int>(sat.thrusters.thrusters.size());  // a thruster of its own
+    q.thruster_name = "CAM";
+    q.isp = cs.avoidance_isp > 0.0 ? cs.avoidance_isp
+                                   : (sat.thrusters.thrusters.empty() ? 0.0 : sat.thrusters.thrusters.front().isp);
+    // The manoeuvre may start no earlier than ten minutes from now: spans before TCA that fit.
+    const double available = r.approach.tca - now - 600.0;
+    if (cs.avoidance == "geo") {
+      const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, r.approach.tca);
+      q.sidereal_angle_tca = std::atan2(rot.rotation(0, 1), rot.rotation(0, 0));
+      q.slot_longitude_rad = l.slot->longitude;
+      q.window_rad = l.slot->longitude_half_width;
+      for (double k : {0.5, 1.0, 1.5, 2.0})
+        if (k * constants::two_pi / constants::earth_rotation_rate <= available) q.dtheta1.push_back(k * constants::two_pi);
+    } else {
+      const double n = std::sqrt(constants::gm_earth / std::pow(r.approach.primary_state.head<3>().norm(), 3));
+      for (double k = 0.25; k <= 3.0 + 1e-9; k += 0.25)
+        if (k * constants::two_pi / n <= available) q.dtheta1.push_back(k * constants::two_pi);
+    }
+    if (q.dtheta1.empty()) {
+      r.action = "above threshold: too late for an avoidance manoeuvre";
+      res.warnings.push_back(what + "; too late for an avoidance manoeuvre");
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
+    cam::AvoidanceDesign d;
+    try {
+      d = cam::design_avoidance(q);
+    } catch (const Error& e) {
+      r.action = std::string("above threshold: no avoidance found (") + e.what() + ")";
+      res.warnings.push_back(what + "; no avoidance manoeuvre was found: " + e.what());
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
+    if (!d.feasible || d.burns.empty()) {
+      r.action = "above threshold: the avoidance design does not meet the constraint";
+      res.warnings.push_back(what + "; the avoidance design does not meet the constraint");
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
+    const std::size_t dropped = replaces_station_keeping ? drop_inside(d.start, d.end) : 0;
+    for (const auto& b : d.burns) plan.burns.push_back(b);
+    std::sort(plan.burns.begin(), plan.burns.end(), [](const auto& x, const auto& y) { return x.start < y.start; });
+    for (const auto& w : d.warnings) res.warnings.push_back(what + ": " + w);
+    if (d.box_violated) res.warnings.push_back(what + ": the avoidance manoeuvre leaves the longitude window");
+    // The avoided conjunction as the planner now predicts it (planning force model, new plan).
+    double miss_after = std::numeric_limits<double>::quiet_NaN();
+    Epoch tca_after = r.approach.tca;
+    std::vector<maneuver::Burn> new_burns = plan.burns;
+    for (const auto& b : pending_burns()) new_burns.push_back(b);
+    const propagate::SampledState start{now, context.estimated_state, context.mass};
+    (void)detail::truth_closest_approach(start, *l.predictor, new_burns,
+                                         *cs.catalogue[r.approach.secondary].object.trajectory, r.approach.tca, 3600.0,
+                                         miss_after, tca_after);
+    r.action = fmt::format("avoidance ({}): dv {:.4f} m/s in {} burns {} to {} UTC, {} planned burns replaced; "
+                           "predicted miss {:.0f} m, Pc {:.2e} (design model)",
+                           cs.avoidance, d.burns_dv_mps, d.burns.size(), d.start.to_iso(TimeScale::UTC, 0),
+                           d.end.to_iso(TimeScale::UTC, 0), dropped, miss_after, d.pc_after);
+    r.avoidance_dv = d.burns_dv_mps;
+    r.predicted_miss_after = miss_after;
+    l.avoidances.push_back({now, d.start, d.end, r.approach.tca, r.object.name, r.object.id, d.burns});
     res.conjunctions.push_back(std::move(r));
   }
 }
@@ -340,6 +481,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
     l.truth_checker = std::make_unique<BallisticPredictor>(nominal[i], std::make_shared<long>(0));
     l.next_plan = l.planner ? scenario.epoch : out.end;
     l.frame = slot ? slot->frame.get() : nullptr;
+    l.slot = slot ? &slot->slot : nullptr;
     for (const auto& sensor : sat.sensors) {
       SensorMetrics m;
       m.name = sensor.name;

@@ -101,6 +101,8 @@ struct ConjunctionRecord {
   double mahalanobis_sq = 0.0;
   bool above_threshold = false;
   std::string action;  // "none" below the threshold; what was done above it
+  double avoidance_dv = 0.0;  // m/s, the avoidance designed for it (0: none)
+  double predicted_miss_after = std::numeric_limits<double>::quiet_NaN();  // m, with the avoidance
   // The truth's closest approach to the object near TCA (the satellite's executed trajectory; NaN
   // when the run ended before it or the object's trajectory does not reach it).
   double truth_miss_distance = std::numeric_limits<double>::quiet_NaN();

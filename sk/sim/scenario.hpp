@@ -171,7 +171,14 @@ struct ConjunctionSettings {
   double hard_body_radius = 20.0;     // m, combined
   double pc_threshold = 1e-4;         // avoidance is designed above it
   std::string method = "foster";      // the Pc method the threshold applies to
-  bool screen_fleet = true;           // the other satellites' predicted trajectories too
+  // Avoidance above the threshold (sk/cam/avoidance.hpp, Dani 2022): "none" (report only), "geo"
+  // (GEO station keeping with avoidance, ch. 4), "ptpm" or "ptom" (LEO, §3.1/§3.4). The design
+  // raises the squared Mahalanobis distance at TCA to the value of avoidance_pc_limit with an
+  // energy-optimal low-thrust profile of at most avoidance_max_acceleration.
+  std::string avoidance = "none";
+  double avoidance_pc_limit = 1e-6;             // Dani 2022's default
+  double avoidance_max_acceleration = 6.7e-5;   // m/s², Dani 2022's GEO value
+  double avoidance_isp = 0.0;                   // s; 0: the satellite's first thruster's
 };
 
 struct Scenario {

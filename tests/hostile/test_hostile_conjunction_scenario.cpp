@@ -64,6 +64,10 @@ TEST(HostileConjunctionScenario, TheExampleReadsItsCatalogue) {
   EXPECT_DOUBLE_EQ(c.hard_body_radius, 20.0);
   EXPECT_DOUBLE_EQ(c.pc_threshold, 1e-4);
   EXPECT_EQ(c.method, "foster");
+  EXPECT_EQ(c.avoidance, "ptpm");
+  EXPECT_DOUBLE_EQ(c.avoidance_pc_limit, 1e-6);
+  EXPECT_DOUBLE_EQ(c.avoidance_max_acceleration, 6.7e-5);
+  EXPECT_DOUBLE_EQ(c.avoidance_isp, 1500.0);
 }
 
 TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
@@ -83,6 +87,14 @@ TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
   expect_refused(edited("method = \"foster\" ", "method = \"foster\"\nfine_step_s = 900 "), "conjunctions.fine_step_s", "fine_step_s = 900", "coarse_step_s");
   expect_refused(edited("method = \"foster\" ", "method = \"foster\"\nvolume_shape = \"sphere\" "), "conjunctions.volume_shape", "volume_shape", "ellipsoid");
   expect_refused(edited("method = \"foster\" ", "method = \"foster\"\npc_treshold = 1e-3 "), "conjunctions.pc_treshold", "pc_treshold", "");
+  expect_refused(edited("avoidance = \"ptpm\"", "avoidance = \"dodge\""), "conjunctions.avoidance", "avoidance = \"dodge\"", "ptpm");
+  expect_refused(edited("avoidance_pc_limit = 1e-6 ", "avoidance_pc_limit = 1e-3 "), "conjunctions.avoidance_pc_limit",
+                 "avoidance_pc_limit = 1e-3", "below pc_threshold");
+  expect_refused(edited("avoidance_pc_limit = 1e-6 ", "avoidance_pc_limit = nan "), "conjunctions.avoidance_pc_limit",
+                 "avoidance_pc_limit = nan", "");
+  expect_refused(edited("avoidance_max_acceleration_mps2 = 6.7e-5", "avoidance_max_acceleration_mps2 = -1"),
+                 "conjunctions.avoidance_max_acceleration_mps2", "avoidance_max_acceleration_mps2 = -1", "");
+  expect_refused(edited("avoidance_isp_s = 1500 ", "avoidance_isp_s = 1e9 "), "conjunctions.avoidance_isp_s", "avoidance_isp_s = 1e9", "");
   expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = []"),
                  "conjunctions.catalogue", "catalogue = []", "no catalogue file");
   expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = [3]"),
