@@ -7,6 +7,7 @@
 #include "sk/conjunction/probability2d.hpp"
 #include "sk/conjunction/two_body.hpp"
 #include "sk/core/error.hpp"
+#include "sk/optim/golden_section.hpp"
 #include "sk/orbit/local_frames.hpp"
 
 namespace sk::sim::detail {
@@ -202,26 +203,9 @@ bool truth_closest_approach(const propagate::SampledState& start, const maneuver
     }
   }
   // Golden section on [best − 1, best + 1].
-  constexpr double g = 0.6180339887498949;
-  double a = std::max(best - 1.0, -window_s), b = std::min(best + 1.0, window_s);
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = range(c), fd = range(d);
-  while (b - a > 1e-3) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - g * (b - a);
-      fc = range(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + g * (b - a);
-      fd = range(d);
-    }
-  }
-  const double x = 0.5 * (a + b);
+  const optim::GoldenSectionMinimum m = optim::golden_section_minimum(
+      range, std::max(best - 1.0, -window_s), std::min(best + 1.0, window_s), 1e-3);
+  const double x = m.x;
   miss_distance = std::min(range(x), best_range);
   when = tca + (range(x) <= best_range ? x : best);
   return true;
