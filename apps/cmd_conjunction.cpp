@@ -9,6 +9,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <unistd.h>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -23,6 +25,7 @@
 #include "sk/io/atomic_file.hpp"
 #include "sk/io/cdm.hpp"
 #include "sk/io/report.hpp"
+#include "sk/io/results.hpp"
 
 namespace sk::app {
 namespace {
@@ -37,6 +40,7 @@ struct AssessArgs {
   std::optional<std::string> rel_accuracy;  // sdmc only
   std::string seed = "20061992";
   std::optional<std::string> report;  // report (issue #18): report.html of the assessed conjunctions
+  bool quiet = false;                 // no progress bar
 };
 
 // "foster,chan": the names in order; an empty name (",", "foster,,chan") is refused.
@@ -181,6 +185,9 @@ int run_assess(const AssessArgs& args) {
     options.sdmc_rel_accuracy = 0.0;  // exactly that many, unless --rel-accuracy is given too
   }
   if (args.rel_accuracy) options.sdmc_rel_accuracy = parse_rel_accuracy(*args.rel_accuracy);
+  // The simulated-dynamics Monte Carlo can run for tens of seconds: the run's progress bar with its
+  // ETA, on a terminal only (as `stationkeep run` and `conjunction screen`).
+  if (!args.quiet && isatty(STDERR_FILENO)) options.sdmc_progress = io::terminal_progress_bar(std::cerr);
   options.monte_carlo_seed = parse_count(args.seed, "--seed", 0, std::numeric_limits<std::uint64_t>::max());
   conjunction::check_options(options);  // every option error before the first file
   // report (issue #18) — begin: plotly.js read before the work, so that a missing python3-plotly
@@ -256,6 +263,7 @@ void register_conjunction(CLI::App& app) {
                      fmt::format("Monte Carlo samples, 1 to {} (montecarlo: default 100000; sdmc: exactly this many, "
                                  "or at most this many with --rel-accuracy; default at most 1e7)",
                                  conjunction::max_monte_carlo_samples));
+  assess->add_flag("-q,--quiet", args->quiet, "No progress bar (sdmc)");
   assess->add_option("--rel-accuracy", args->rel_accuracy,
                      "sdmc: stop when the 95 % half-width is below this fraction of Pc (default 0.1)");
   assess->add_option("--seed", args->seed, "Monte Carlo seed (montecarlo, sdmc), 0 to 2^64-1")->capture_default_str();

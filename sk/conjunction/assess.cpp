@@ -359,6 +359,7 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
       so.rel_accuracy = options.sdmc_rel_accuracy;
       so.seed = options.monte_carlo_seed;
       so.threads = options.sdmc_threads;
+      so.progress = options.sdmc_progress;
       so.span_s = std::make_pair(run_hall().start_s, run_hall().end_s);
       const SdmcResult r = pc_sdmc(p, s, a.hard_body_radius_m, so);
       a.pc["sdmc"] = r.pc;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,6 +43,7 @@ struct AssessmentOptions {
   std::size_t sdmc_max_samples = 10'000'000;  // sdmc: the most samples drawn
   double sdmc_rel_accuracy = 0.1;             // sdmc: stop at this 95 % half-width / Pc; 0: all samples
   unsigned sdmc_threads = 0;                  // 0: all hardware threads
+  std::function<void(double)> sdmc_progress;  // sdmc: SdmcOptions::progress (a terminal bar)
 };
 
 // Usage flags like NASA CARA's (UsageViolationPc2D and the 3D-Nc checks), with the reasons.

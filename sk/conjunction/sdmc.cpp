@@ -171,11 +171,16 @@ SdmcResult pc_sdmc(const ObjectState& primary, const ObjectState& secondary, dou
     const std::size_t first_block = blocks.size();
     const std::size_t n_blocks = (round_target - drawn + block_size - 1) / block_size;
     blocks.resize(first_block + n_blocks);
-    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> next{0}, done{0};
+    const std::thread::id caller = std::this_thread::get_id();
     auto worker = [&] {
       for (std::size_t b; (b = next.fetch_add(1)) < n_blocks;) {
         const std::size_t start = drawn + b * block_size;
         blocks[first_block + b] = run_block(start, std::min(block_size, round_target - start));
+        const std::size_t finished = done.fetch_add(1) + 1;
+        if (options.progress && std::this_thread::get_id() == caller)
+          options.progress(std::min(1.0, static_cast<double>(drawn + finished * block_size) /
+                                             static_cast<double>(options.max_samples)));
       }
     };
     std::vector<std::thread> pool;
@@ -213,6 +218,7 @@ SdmcResult pc_sdmc(const ObjectState& primary, const ObjectState& secondary, dou
     if (out.pc > 0.0 && out.pc * out.effective_samples >= 10.0 && half <= options.rel_accuracy * out.pc) break;
     round_target = std::min(options.max_samples, 2 * drawn);
   }
+  if (options.progress) options.progress(1.0);
   return out;
 }
 

@@ -31,6 +31,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <utility>
 
@@ -47,6 +48,9 @@ struct SdmcOptions {
   unsigned threads = 0;          // 0: std::thread::hardware_concurrency()
   bool importance_sampling = true;
   std::optional<std::pair<double, double>> span_s;  // window about TCA; default: Hall 3D's span
+  // Called on the calling thread with the fraction of max_samples drawn so far (after each of its
+  // blocks, then 1 at the end, also when --rel-accuracy stops early); never changes the result.
+  std::function<void(double)> progress;
 };
 
 struct SdmcResult {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "sk/conjunction/sdmc.hpp"
 #include "sk/core/error.hpp"
@@ -37,6 +38,25 @@ TEST(ConjunctionSdmc, SameResultForAnyThreadCount) {
   EXPECT_EQ(one.lower, three.lower);
   o.seed += 1;
   EXPECT_NE(pc_sdmc(p, s, 20.0, o).hits, one.hits);
+}
+
+TEST(ConjunctionSdmc, ProgressRisesToOneAndChangesNothing) {
+  ObjectState p, s;
+  leo_pair(p, s);
+  SdmcOptions o;
+  o.max_samples = 200000;
+  o.span_s = std::make_pair(-1.0, 1.0);
+  o.threads = 2;
+  const SdmcResult plain = pc_sdmc(p, s, 20.0, o);
+  std::vector<double> seen;
+  o.progress = [&](double f) { seen.push_back(f); };
+  const SdmcResult watched = pc_sdmc(p, s, 20.0, o);
+  EXPECT_EQ(plain.pc, watched.pc);
+  EXPECT_EQ(plain.hits, watched.hits);
+  ASSERT_GE(seen.size(), 2u);
+  for (std::size_t k = 1; k < seen.size(); ++k) EXPECT_GE(seen[k], seen[k - 1]);
+  EXPECT_GT(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
 }
 
 TEST(ConjunctionSdmc, IntervalHoldsTheEstimateAndZeroHitsGiveTheWilsonBound) {
