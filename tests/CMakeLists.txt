@@ -128,6 +128,18 @@ set_tests_properties(cli.collocation.design PROPERTIES LABELS validation
 # stationkeep cam design (issue #15; added by cam): LEO event 1 of data.dat as a CDM, Dani 2022
 # §3.3: Chan Pc 0.13835 before, the 1e-6 limit after (at the recomputed TCA); and every option
 # refused with a message naming it.
+# Grid points whose thrust-sample grid ended a rounding error past the arc (an internal error until
+# sk/cam/flow.cpp's sample_arc took such times at the arc's end): each ends on the SMD̄(1e-6) =
+# 26.9016 ellipse of Dani 2022 §8 (the active constraint).
+foreach(point IN ITEMS "0.75|0.5" "1.25|0.75" "1.5|0.75")
+  string(REPLACE "|" ";" p "${point}")
+  list(GET p 0 d1)
+  list(GET p 1 d2)
+  add_test(NAME cli.cam.design_point_${d1}_${d2} COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-leo-event1.cdm
+           --dtheta1 ${d1} --dtheta2 ${d2} -o ${CMAKE_BINARY_DIR}/cli-cam-point-${d1}-${d2})
+  set_tests_properties(cli.cam.design_point_${d1}_${d2} PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "SMD 0\\.872 -> 26\\.9[0-9]+\\); results written")
+endforeach()
 add_test(NAME cli.cam.design COMMAND stationkeep cam design ${PROJECT_SOURCE_DIR}/examples/cam-leo-event1.cdm
          --dtheta1 0.5:2:0.5 --dtheta2 0.5:1:0.5 -o ${CMAKE_BINARY_DIR}/cli-cam-design)
 set_tests_properties(cli.cam.design PROPERTIES LABELS unit

@@ -1,5 +1,7 @@
 #include "sk/cam/flow.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "sk/core/error.hpp"
@@ -127,7 +129,12 @@ std::vector<Vec12d> sample_arc(const Vec12d& y0, double t0, double t1, const std
   std::vector<Vec12d> out;
   out.reserve(times.size());
   const double dir = t1 >= t0 ? 1.0 : -1.0;
+  // A sample grid computed as t0 + (t1 − t0)·i/n can end a rounding error past t1 (the LEO grid
+  // points 0.75/0.5 and 1.25/0.75 rev did): times within 1e-12 of the span are taken at its ends.
+  const double slack = 1e-12 * std::max(std::abs(t1 - t0), 1.0);
   for (double t : times) {
+    if (dir * (t - t0) < 0.0 && dir * (t - t0) >= -slack) t = t0;
+    if (dir * (t - t1) > 0.0 && dir * (t - t1) <= slack) t = t1;
     if (dir * (t - t0) < 0.0 || dir * (t - t1) > 0.0) {
       throw InternalError("sample_arc: sample time outside the arc");
     }
