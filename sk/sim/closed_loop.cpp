@@ -369,6 +369,19 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
       res.conjunctions.push_back(std::move(r));
       continue;
     }
+    // One avoidance at a time: a second one over the window of another would fly the same CAM
+    // thruster twice at once.
+    const auto overlapping = std::find_if(l.avoidances.begin(), l.avoidances.end(), [&](const auto& a) {
+      return a.end > now && a.start < d.end && d.start < a.end;
+    });
+    if (overlapping != l.avoidances.end()) {
+      r.action = "above threshold: its avoidance would overlap the one of " + overlapping->object_name + " (" +
+                 overlapping->tca.to_iso(TimeScale::UTC, 0) + " UTC); not merged";
+      res.warnings.push_back(what + "; its avoidance would overlap the one for " + overlapping->object_name +
+                             " and was not merged");
+      res.conjunctions.push_back(std::move(r));
+      continue;
+    }
     const std::size_t dropped = replaces_station_keeping ? drop_inside(d.start, d.end) : 0;
     for (const auto& b : d.burns) plan.burns.push_back(b);
     std::sort(plan.burns.begin(), plan.burns.end(), [](const auto& x, const auto& y) { return x.start < y.start; });
@@ -437,6 +450,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
   double look_ahead = 0.0, margin_before = 0.0, margin_after = 0.0;
   const Epoch begin = scenario.epoch - day;
   for (const auto& sat : scenario.satellites) look_ahead = std::max(look_ahead, detail::planning_look_ahead(sat));
+  if (scenario.conjunctions) look_ahead = std::max(look_ahead, scenario.conjunctions->look_ahead);  // the screened span
   for (const auto& sat : scenario.satellites)
     if (detail::needs_luni_solar(sat) && sat.slot) {
       const auto [a, b] = detail::luni_solar_span(scenario.slots[*sat.slot], scenario.epoch,
