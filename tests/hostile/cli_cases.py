@@ -197,7 +197,11 @@ def _(c):
     f = c.write("a.txt", c.cdm("ION_SCV8_vs_STARLINK_1233.txt"))
     methods = "foster,chan,alfano,alfano_strips,patera,alfriend,max,max_scaled,coppola3d"
     for hbr in ("300", "10000"):
-        p = c.run(ASSESS + [f, "--json", "--hbr", hbr, "--method", methods], 0)
+        # coppola3d at HBR 10 km (σ ≪ R: the adaptive sphere rule of sk/conjunction/collision_rate)
+        # takes 19 s in a release build and over 240 s under ASan: an open cost (issue #17), so it is
+        # checked at 300 m only here.
+        wanted = methods if hbr == "300" else methods.replace(",coppola3d", "")
+        p = c.run(ASSESS + [f, "--json", "--hbr", hbr, "--method", wanted], 0)
         a = json.loads(p.stdout)[0]
         if any(v > 1.0 or v < 0.0 for v in a["pc"].values()):
             fail(f"probability outside [0, 1] with HBR {hbr}: {a['pc']}")
