@@ -91,25 +91,28 @@ std::vector<double> parse_spans(const std::string& text, const char* option) {
   return out;
 }
 
-// Inertial states at TCA in SI, as sk/conjunction/assess builds them (an Earth-fixed frame made
-// inertial by adding ω⊕×r); assess() has already refused unusable messages.
-conjunction::ConjunctionGeometry geometry_of(const conjunction::Cdm& cdm, double hbr_m) {
-  conjunction::ConjunctionGeometry g;
-  Vec6d x[2];
-  for (int n = 0; n < 2; ++n) {
-    x[n] = cdm.objects[n].state_km * 1e3;
-    if (conjunction::is_earth_fixed_frame(cdm.objects[n].ref_frame())) {
-      x[n].tail<3>() += Vec3d(0.0, 0.0, constants::earth_rotation_rate).cross(Vec3d(x[n].head<3>()));
-    }
-  }
-  g.r_primary = x[0].head<3>();
-  g.v_primary = x[0].tail<3>();
-  g.r_secondary = x[1].head<3>();
-  g.v_secondary = x[1].tail<3>();
-  g.covariance_primary_rtn = cdm.objects[0].covariance_rtn.topLeftCorner<3, 3>();
-  g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
-  g.hard_body_radius = hbr_m;
-  return g;
+// The encounter before and after a designed manoeuvre, as both design commands write it to
+// design.json: TCA, SMD and Pc (Chan, Dani 2022 Eq. 2.10 with m = 3, and Foster) on each side.
+nlohmann::json encounter_before_and_after(const std::string& method, const conjunction::Cdm& cdm, const Epoch& tca,
+                                          double pc_limit, const cam::CamProblem& problem,
+                                          const conjunction::Assessment& before, const cam::AfterAssessment& after) {
+  nlohmann::json j;
+  j["method"] = method;
+  j["source"] = cdm.source;
+  j["tca_utc_before"] = tca.to_iso(TimeScale::UTC, 6);
+  j["tca_utc_after"] = (tca + after.tca_shift_s).to_iso(TimeScale::UTC, 6);
+  j["tca_shift_s"] = after.tca_shift_s;
+  j["pc_limit"] = pc_limit;
+  j["smd_target"] = problem.smd_target;
+  j["smd_before"] = problem.smd_before;
+  j["pc_before"] = before.pc.at("chan");
+  j["pc_before_foster"] = before.pc.at("foster");
+  j["smd_after"] = after.smd;
+  j["pc_after"] = after.pc_chan;
+  j["pc_after_foster"] = after.pc_foster;
+  j["pc_method"] = "chan (Dani 2022 Eq. 2.10, m = 3)";
+  j["miss_distance_after_m"] = after.miss_m;
+  return j;
 }
 
 Epoch tca_of(const conjunction::Cdm& cdm) {
@@ -121,10 +124,9 @@ Epoch tca_of(const conjunction::Cdm& cdm) {
   }
 }
 
-
 // The sidereal angle Θ of the model's Earth-fixed frame at TCA (sk/cam/geo_model.hpp): the angle of
 // the Earth-fixed x-axis in the CDM's inertial frame, from the frame chain of sk/core/frames (no
-// EOP: UT1 = UTC, which moves it by < 0.004°). For an Earth-fixed CDM frame geometry_of() already
+// EOP: UT1 = UTC, which moves it by < 0.004°). For an Earth-fixed CDM frame conjunction::geometry_at_tca() already
 // uses the Earth-fixed axes at TCA as the inertial ones, so Θ = 0.
 double sidereal_angle_at(const conjunction::Cdm& cdm, const Epoch& tca) {
   const std::string frame = cdm.objects[0].ref_frame();
@@ -134,7 +136,7 @@ double sidereal_angle_at(const conjunction::Cdm& cdm, const Epoch& tca) {
 }
 
 // The manoeuvred trajectory as a CCSDS OEM in the CDM's frame (Earth-fixed frames: the inertial
-// axes that coincide with them at TCA, as in geometry_of(), labelled as such in a comment).
+// axes that coincide with them at TCA, as in conjunction::geometry_at_tca(), labelled as such in a comment).
 std::string trajectory_oem(const conjunction::Cdm& cdm, const Epoch& tca, const std::vector<double>& t_s,
                            const std::vector<Vec6d>& states, const std::string& method) {
   io::Oem oem;
@@ -214,7 +216,7 @@ void run_design(const CamArgs& a) {
   const conjunction::Cdm cdm = io::read_cdm_file(a.file);
   const conjunction::Assessment before = conjunction::assess(cdm, ao);
   const Epoch tca = tca_of(cdm);
-  const cam::CamProblem problem = cam::make_problem(geometry_of(cdm, before.hard_body_radius_m), pc_limit);
+  const cam::CamProblem problem = cam::make_problem(conjunction::geometry_at_tca(cdm, before.hard_body_radius_m), pc_limit);
   if (problem.smd_before >= problem.smd_target) {
     throw InputError(cdm.source, 0, "COLLISION_PROBABILITY",
                      fmt::format("no manoeuvre needed: the squared Mahalanobis distance {:.4g} is already above the "
@@ -267,22 +269,7 @@ void run_design(const CamArgs& a) {
                                best.timing.t1_s + best.timing.t2_s, dv_total, best.method,
                                best.timing.dtheta1 / constants::deg, best.timing.dtheta2 / constants::deg, peak);
 
-  nlohmann::json j;
-  j["method"] = best.method;
-  j["source"] = cdm.source;
-  j["tca_utc_before"] = tca.to_iso(TimeScale::UTC, 6);
-  j["tca_utc_after"] = (tca + after.tca_shift_s).to_iso(TimeScale::UTC, 6);
-  j["tca_shift_s"] = after.tca_shift_s;
-  j["pc_limit"] = pc_limit;
-  j["smd_target"] = problem.smd_target;
-  j["smd_before"] = problem.smd_before;
-  j["pc_before"] = before.pc.at("chan");
-  j["pc_before_foster"] = before.pc.at("foster");
-  j["smd_after"] = after.smd;
-  j["pc_after"] = after.pc_chan;
-  j["pc_after_foster"] = after.pc_foster;
-  j["pc_method"] = "chan (Dani 2022 Eq. 2.10, m = 3)";
-  j["miss_distance_after_m"] = after.miss_m;
+  nlohmann::json j = encounter_before_and_after(best.method, cdm, tca, pc_limit, problem, before, after);
   j["smd_design_fixed_bplane"] = best.smd_tca;
   j["dv_total_mps"] = dv_total;
   j["objective"] = a.objective;  // [fop]
@@ -346,7 +333,6 @@ void run_design(const CamArgs& a) {
              after.pc_chan, problem.smd_before, after.smd, a.output);
 }
 
-
 void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::vector<double>& d1,
                     const std::vector<double>& d2, const conjunction::AssessmentOptions& ao) {
   if (!a.slot_longitude) {
@@ -365,7 +351,7 @@ void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::
   const conjunction::Cdm cdm = io::read_cdm_file(a.file);
   const conjunction::Assessment before = conjunction::assess(cdm, ao);
   const Epoch tca = tca_of(cdm);
-  const cam::CamProblem problem = cam::make_problem(geometry_of(cdm, before.hard_body_radius_m), pc_limit);
+  const cam::CamProblem problem = cam::make_problem(conjunction::geometry_at_tca(cdm, before.hard_body_radius_m), pc_limit);
   cam::GeoModel model;
   model.theta_tca = sidereal_angle_at(cdm, tca);
   cam::GeoCamCase c = cam::make_geo_case(problem, model, slot_deg * constants::deg, window_deg * constants::deg);
@@ -424,22 +410,7 @@ void run_geo_design(const CamArgs& a, double pc_limit, double a_max, const std::
                                best.timing.t1_s + best.timing.t2_s, best.dv_mps, "geo", best.timing.dtheta1 / constants::deg,
                                best.timing.dtheta2 / constants::deg, best.peak_acceleration_mps2);
 
-  nlohmann::json j;
-  j["method"] = "geo";
-  j["source"] = cdm.source;
-  j["tca_utc_before"] = tca.to_iso(TimeScale::UTC, 6);
-  j["tca_utc_after"] = (tca + after.tca_shift_s).to_iso(TimeScale::UTC, 6);
-  j["tca_shift_s"] = after.tca_shift_s;
-  j["pc_limit"] = pc_limit;
-  j["smd_target"] = problem.smd_target;
-  j["smd_before"] = problem.smd_before;
-  j["pc_before"] = before.pc.at("chan");
-  j["pc_before_foster"] = before.pc.at("foster");
-  j["smd_after"] = after.smd;
-  j["pc_after"] = after.pc_chan;
-  j["pc_after_foster"] = after.pc_foster;
-  j["pc_method"] = "chan (Dani 2022 Eq. 2.10, m = 3)";
-  j["miss_distance_after_m"] = after.miss_m;
+  nlohmann::json j = encounter_before_and_after("geo", cdm, tca, pc_limit, problem, before, after);
   j["smd_design_fixed_bplane"] = best.smd_tca;
   j["smd_station_keeping_only"] = best.smd_sk_only;
   j["station_keeping_alone_suffices"] = best.sk_only;

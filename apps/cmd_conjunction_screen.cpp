@@ -35,6 +35,7 @@
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
 #include "sk/core/input_file.hpp"
+#include "sk/core/output_text.hpp"
 #include "sk/io/cdm.hpp"
 #include "sk/io/catalogue.hpp"
 #include "sk/io/cdm_screening.hpp"
@@ -158,18 +159,6 @@ Loaded pick_primary(std::vector<Loaded> all, const std::string& wanted, const st
                                printable(wanted, 80), printable(path, 200)));
 }
 
-std::string file_token(const std::string& s) {
-  std::string out;
-  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return out.empty() ? "object" : out.substr(0, 40);
-}
-
-std::string csv_field(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 int run_screen(const ScreenArgs& args) {
   // Every option before any file.
   conjunction::ScreeningOptions options;
@@ -225,7 +214,7 @@ int run_screen(const ScreenArgs& args) {
     const Loaded& s = catalogue[e.secondary];
     const conjunction::Cdm cdm = io::screening_cdm(e, primary.object, s.object, primary.covariance(e.tca, e.primary_state),
                                                    s.covariance(e.tca, e.secondary_state), options, cdm_options);
-    const std::string name = fmt::format("cdm-{:04d}-{}.{}", k + 1, file_token(s.object.id), args.format);
+    const std::string name = fmt::format("cdm-{:04d}-{}.{}", k + 1, file_name_token(s.object.id), args.format);
     out.write_file(name, args.format == "xml" ? io::write_cdm_xml(cdm) : io::write_cdm_kvn(cdm));
     const std::string tca = e.tca.to_iso(TimeScale::UTC, 6);
     csv += fmt::format("{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{},{}\n", k + 1, tca,

@@ -27,6 +27,8 @@
 #include "sk/io/omm.hpp"
 #include "sk/io/tle.hpp"
 #include "sk/propagate/sgp4.hpp"
+#include "sk/io/catalogue.hpp"
+#include "sk/sim/ballistic.hpp"
 #include "sk/sim/force_model.hpp"
 #include "sk/sim/initial_state.hpp"
 #include "sk/propagate/propagator.hpp"
@@ -43,40 +45,13 @@ struct PropagateOptions {
   int tle_object = -1; // catalogue number of the set to use when the file holds several
 };
 
-// The element set --tle or --omm names: the only one in the file, or the one with --tle-object's
-// number.
-TleElements chosen_elements(const PropagateOptions& o) {
-  const std::string& file = o.tle.empty() ? o.omm : o.tle;
-  std::vector<TleElements> sets;
-  if (!o.tle.empty()) {
-    sets = io::read_tle_file(o.tle);
-  } else {
-    for (auto& m : io::read_omm_file(o.omm)) sets.push_back(std::move(m.elements));
-  }
-  if (o.tle_object < 0) {
-    if (sets.size() != 1)
-      throw InputError(file, 0, "", fmt::format("the file holds {} element sets: choose one with --tle-object", sets.size()));
-    return sets.front();
-  }
-  for (const auto& t : sets)
-    if (t.catalog_number == o.tle_object) return t;
-  throw InputError(file, 0, "", fmt::format("no element set of object {} in the file", o.tle_object));
-}
-
-struct Propagated {
-  std::string name, object_id;
-  propagate::PropagationResult result;
-};
-
-std::string longitude_latitude_csv(const sim::ForceModelEnvironment& env, const std::vector<Propagated>& all) {
+std::string longitude_latitude_csv(const sim::ForceModelEnvironment& env, const std::vector<sim::BallisticTrajectory>& all) {
   std::string csv = "satellite,epoch,longitude_deg,latitude_deg,radius_m\n";
   for (const auto& p : all)
     for (const auto& s : p.result.samples) {
-      const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, s.epoch, sim::eop_at(env, s.epoch));
-      const Vec3d r = rot.rotation * s.state.head<3>();
-      const double lon = std::atan2(r.y(), r.x()) / constants::deg;
-      const double lat = std::asin(r.z() / r.norm()) / constants::deg;
-      csv += fmt::format("{},{},{:.9f},{:.9f},{:.4f}\n", p.name, s.epoch.to_iso(TimeScale::UTC, 3), lon, lat, r.norm());
+      const sim::EarthFixedPosition e = sim::earth_fixed_position(env, s.epoch, s.state.head<3>());
+      csv += fmt::format("{},{},{:.9f},{:.9f},{:.4f}\n", p.name, s.epoch.to_iso(TimeScale::UTC, 3), e.longitude_deg,
+                         e.latitude_deg, e.radius_m);
     }
   return csv;
 }
@@ -92,42 +67,22 @@ void run_propagate(const PropagateOptions& o) {
     if (scenario.satellites.size() != 1)
       throw InputError(o.tle.empty() ? o.omm : o.tle, 0, "", fmt::format("--tle/--omm set the initial state of one satellite; the scenario has {}",
                                                   scenario.satellites.size()));
-    sgp4.emplace(chosen_elements(o));
+    sgp4.emplace(io::read_element_set(o.tle.empty() ? o.omm : o.tle, o.tle.empty(), o.tle_object, "--tle-object"));
   }
   io::ResultsDirectory out(o.output.empty() ? "out/" + scenario.name : o.output);
   out.prepare();  // an unwritable or unsuitable output location fails here, before the work
   const auto wall1 = std::chrono::steady_clock::now();
-  std::vector<Propagated> all;
-  for (const auto& sat : scenario.satellites) {
+  for (const auto& sat : scenario.satellites)
     if (!std::holds_alternative<sim::NoPlanner>(sat.planner))
       fmt::print("note: {}: propagate is ballistic, its {} planner is not run\n", sat.name, sim::planner_name(sat.planner));
-    std::optional<geo::SlotPlanningEnvironment> slot;
-    if (sat.slot) {
-      slot.emplace();
-      slot->slot = scenario.slots[*sat.slot].slot;
-      slot->frame = std::make_shared<const geo::SlotFrame>(env.rotation, slot->slot.longitude);
-    }
-    if (!sgp4 && sat.initial_state.kind == sim::InitialState::Kind::synchronous && sat.initial_state.mean)
-      throw InputError(scenario.source, 0, "initial_state.elements",
-                       "mean initial elements need the planners' slot-centre tables: use `stationkeep run`");
-    propagate::PropagationRequest req;
-    req.start = scenario.epoch;
-    req.end = scenario.end();
-    req.output_step = scenario.output.ephemeris_step;
-    if (sgp4) {
-      req.initial_state = sgp4->state_gcrf(scenario.epoch, sim::eop_at(env, scenario.epoch));
-      const double days = (scenario.epoch - sgp4->epoch()) / 86400.0;
-      fmt::print("initial state   {} of object {} (epoch {} UTC) by SGP4, {:.3f} d after its epoch\n",
-                 o.tle.empty() ? "OMM" : "TLE", sgp4->elements().catalog_number, sgp4->epoch().to_iso(TimeScale::UTC, 3), days);
-      if (std::abs(days) > 30)
-        fmt::print("note: SGP4 states drift from the truth by kilometres per day away from the element epoch\n");
-    } else {
-      req.initial_state = sim::initial_state_gcrf(sat, scenario.epoch, env, slot ? &*slot : nullptr);
-    }
-    req.initial_mass = sat.spacecraft.mass;
-    all.push_back({sat.name, sat.object_id,
-                   propagate::propagate(sim::make_dynamics(env, sat.spacecraft), scenario.truth_integrator, req)});
+  if (sgp4) {
+    const double days = (scenario.epoch - sgp4->epoch()) / 86400.0;
+    fmt::print("initial state   {} of object {} (epoch {} UTC) by SGP4, {:.3f} d after its epoch\n",
+               o.tle.empty() ? "OMM" : "TLE", sgp4->elements().catalog_number, sgp4->epoch().to_iso(TimeScale::UTC, 3), days);
+    if (std::abs(days) > 30)
+      fmt::print("note: SGP4 states drift from the truth by kilometres per day away from the element epoch\n");
   }
+  const std::vector<sim::BallisticTrajectory> all = sim::propagate_ballistic(scenario, env, sgp4 ? &*sgp4 : nullptr);
   const auto wall2 = std::chrono::steady_clock::now();
 
   io::Oem oem;
@@ -156,14 +111,13 @@ void run_propagate(const PropagateOptions& o) {
   fmt::print("scenario        {}\n", scenario.name);
   for (const auto& p : all) {
     const auto& f = p.result.final_state;
-    const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, f.epoch, sim::eop_at(env, f.epoch));
-    const Vec3d r_itrf = rot.rotation * f.state.head<3>();
+    const sim::EarthFixedPosition e = sim::earth_fixed_position(env, f.epoch, f.state.head<3>());
     fmt::print("satellite       {}\n", p.name);
     fmt::print("final epoch     {} UTC\n", f.epoch.to_iso(TimeScale::UTC, 3));
     fmt::print("final GCRF r    {:.3f} {:.3f} {:.3f} m\n", f.state[0], f.state[1], f.state[2]);
     fmt::print("final GCRF v    {:.6f} {:.6f} {:.6f} m/s\n", f.state[3], f.state[4], f.state[5]);
-    fmt::print("final longitude {:.6f} deg\n", std::atan2(r_itrf.y(), r_itrf.x()) / constants::deg);
-    fmt::print("final latitude  {:.6f} deg\n", std::asin(r_itrf.z() / r_itrf.norm()) / constants::deg);
+    fmt::print("final longitude {:.6f} deg\n", e.longitude_deg);
+    fmt::print("final latitude  {:.6f} deg\n", e.latitude_deg);
     fmt::print("steps {}  evaluations {}\n", p.result.steps, p.result.evaluations);
   }
   fmt::print("setup {:.3f} s  propagation {:.3f} s\n", std::chrono::duration<double>(wall1 - wall0).count(),

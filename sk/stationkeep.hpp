@@ -25,6 +25,7 @@
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
 #include "sk/core/input_file.hpp"
+#include "sk/core/output_text.hpp"
 #include "sk/core/random.hpp"
 #include "sk/core/types.hpp"
 
@@ -166,6 +167,7 @@
 #include "sk/sim/results.hpp"
 #include "sk/sim/force_model.hpp"
 #include "sk/sim/initial_state.hpp"
+#include "sk/sim/ballistic.hpp"
 #include "sk/sim/prediction.hpp"
 #include "sk/sim/closed_loop.hpp"
 

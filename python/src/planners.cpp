@@ -28,6 +28,8 @@
 #include "sk/io/tle.hpp"
 #include "sk/propagate/propagator.hpp"
 #include "sk/propagate/sgp4.hpp"
+#include "sk/io/catalogue.hpp"
+#include "sk/sim/ballistic.hpp"
 #include "sk/sim/force_model.hpp"
 #include "sk/sim/initial_state.hpp"
 #include "sk/sim/scenario.hpp"
@@ -44,32 +46,12 @@ py::array_t<double> column(const std::vector<double>& v) {
   return a;
 }
 
-// The element set of a TLE or OMM file: the only one, or the one with catalogue number `object`
-// (as `stationkeep propagate --tle/--omm [--tle-object]`).
-TleElements chosen_elements(const std::string& tle, const std::string& omm, int object) {
-  const std::string& file = tle.empty() ? omm : tle;
-  std::vector<TleElements> sets;
-  if (!tle.empty()) {
-    sets = io::read_tle_file(tle);
-  } else {
-    for (auto& m : io::read_omm_file(omm)) sets.push_back(std::move(m.elements));
-  }
-  if (object < 0) {
-    if (sets.size() != 1)
-      throw InputError(file, 0, "", "the file holds " + std::to_string(sets.size()) + " element sets: choose one with tle_object");
-    return sets.front();
-  }
-  for (const auto& t : sets)
-    if (t.catalog_number == object) return t;
-  throw InputError(file, 0, "", "no element set of object " + std::to_string(object) + " in the file");
-}
-
 struct Propagated {
-  std::string name;
-  propagate::PropagationResult result;
+  sim::BallisticTrajectory trajectory;
   std::vector<double> longitude, latitude, radius;  // deg, deg, m (ITRF with the scenario's EOP)
 };
 
+// As `stationkeep propagate [--tle/--omm [--tle-object]]` (sk/sim/ballistic.hpp).
 std::vector<Propagated> propagate_scenario(const sim::Scenario& scenario, const std::string& tle, const std::string& omm,
                                            int tle_object) {
   const sim::ForceModelEnvironment env =
@@ -81,57 +63,20 @@ std::vector<Propagated> propagate_scenario(const sim::Scenario& scenario, const 
       throw InputError(tle.empty() ? omm : tle, 0, "",
                        "tle/omm set the initial state of one satellite; the scenario has " +
                            std::to_string(scenario.satellites.size()));
-    sgp4.emplace(chosen_elements(tle, omm, tle_object));
+    sgp4.emplace(io::read_element_set(tle.empty() ? omm : tle, tle.empty(), tle_object, "tle_object"));
   }
   std::vector<Propagated> all;
-  for (const auto& sat : scenario.satellites) {
-    std::optional<geo::SlotPlanningEnvironment> slot;
-    if (sat.slot) {
-      slot.emplace();
-      slot->slot = scenario.slots[*sat.slot].slot;
-      slot->frame = std::make_shared<const geo::SlotFrame>(env.rotation, slot->slot.longitude);
-    }
-    if (!sgp4 && sat.initial_state.kind == sim::InitialState::Kind::synchronous && sat.initial_state.mean)
-      throw InputError(scenario.source, 0, "initial_state.elements",
-                       "mean initial elements need the planners' slot-centre tables: use run()");
-    propagate::PropagationRequest req;
-    req.start = scenario.epoch;
-    req.end = scenario.end();
-    req.output_step = scenario.output.ephemeris_step;
-    req.initial_state = sgp4 ? sgp4->state_gcrf(scenario.epoch, sim::eop_at(env, scenario.epoch))
-                             : sim::initial_state_gcrf(sat, scenario.epoch, env, slot ? &*slot : nullptr);
-    req.initial_mass = sat.spacecraft.mass;
-    Propagated p{sat.name, propagate::propagate(sim::make_dynamics(env, sat.spacecraft), scenario.truth_integrator, req), {}, {}, {}};
-    for (const auto& s : p.result.samples) {
-      const FrameRotation rot = frame_rotation(Frame::GCRF, Frame::ITRF, s.epoch, sim::eop_at(env, s.epoch));
-      const Vec3d r = rot.rotation * s.state.head<3>();
-      p.longitude.push_back(std::atan2(r.y(), r.x()) / constants::deg);
-      p.latitude.push_back(std::asin(r.z() / r.norm()) / constants::deg);
-      p.radius.push_back(r.norm());
+  for (auto& t : sim::propagate_ballistic(scenario, env, sgp4 ? &*sgp4 : nullptr)) {
+    Propagated p{std::move(t), {}, {}, {}};
+    for (const auto& s : p.trajectory.result.samples) {
+      const sim::EarthFixedPosition e = sim::earth_fixed_position(env, s.epoch, s.state.head<3>());
+      p.longitude.push_back(e.longitude_deg);
+      p.latitude.push_back(e.latitude_deg);
+      p.radius.push_back(e.radius_m);
     }
     all.push_back(std::move(p));
   }
   return all;
-}
-
-// Inertial states at TCA in SI, as `stationkeep cam design` builds them (an Earth-fixed frame made
-// inertial by adding ω⊕×r).
-conjunction::ConjunctionGeometry geometry_of(const conjunction::Cdm& cdm, double hbr_m) {
-  conjunction::ConjunctionGeometry g;
-  Vec6d x[2];
-  for (int n = 0; n < 2; ++n) {
-    x[n] = cdm.objects[n].state_km * 1e3;
-    if (conjunction::is_earth_fixed_frame(cdm.objects[n].ref_frame()))
-      x[n].tail<3>() += Vec3d(0.0, 0.0, constants::earth_rotation_rate).cross(Vec3d(x[n].head<3>()));
-  }
-  g.r_primary = x[0].head<3>();
-  g.v_primary = x[0].tail<3>();
-  g.r_secondary = x[1].head<3>();
-  g.v_secondary = x[1].tail<3>();
-  g.covariance_primary_rtn = cdm.objects[0].covariance_rtn.topLeftCorner<3, 3>();
-  g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
-  g.hard_body_radius = hbr_m;
-  return g;
 }
 
 std::vector<double> spans(const std::vector<double>& revolutions, const char* what) {
@@ -240,16 +185,17 @@ void bind_planners(py::module_& m) {
         }
         py::list out;
         for (const auto& p : all) {
+          const propagate::PropagationResult& result = p.trajectory.result;
           std::vector<Epoch> epochs;
           std::vector<Vec6d> states;
           std::vector<double> t;
-          for (const auto& s : p.result.samples) {
+          for (const auto& s : result.samples) {
             epochs.push_back(s.epoch);
             states.push_back(s.state);
             t.push_back(s.epoch - scenario.epoch);
           }
           py::dict d;
-          d["name"] = p.name;
+          d["name"] = p.trajectory.name;
           d["epochs"] = epochs;
           d["epoch"] = datetime64_array(epochs);
           d["t"] = column(t);
@@ -257,8 +203,8 @@ void bind_planners(py::module_& m) {
           d["longitude_deg"] = column(p.longitude);
           d["latitude_deg"] = column(p.latitude);
           d["radius_m"] = column(p.radius);
-          d["steps"] = p.result.steps;
-          d["evaluations"] = p.result.evaluations;
+          d["steps"] = result.steps;
+          d["evaluations"] = result.evaluations;
           out.append(d);
         }
         return out;
@@ -290,7 +236,7 @@ void bind_planners(py::module_& m) {
         {
           py::gil_scoped_release release;
           before = conjunction::assess(cdm, ao);
-          problem = cam::make_problem(geometry_of(cdm, before.hard_body_radius_m), pc_limit);
+          problem = cam::make_problem(conjunction::geometry_at_tca(cdm, before.hard_body_radius_m), pc_limit);
           if (problem.smd_before >= problem.smd_target)
             throw InputError(cdm.source, 0, "COLLISION_PROBABILITY", "no manoeuvre needed: the squared Mahalanobis "
                                                                      "distance is already above the limit's");

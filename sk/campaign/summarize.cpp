@@ -10,6 +10,7 @@
 
 #include "sk/campaign/store.hpp"
 #include "sk/core/error.hpp"
+#include "sk/core/output_text.hpp"
 
 namespace sk::campaign {
 
@@ -19,13 +20,6 @@ std::string number(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 FigureStatistics statistics(std::vector<double> v) {

@@ -60,11 +60,7 @@ ObjectState cdm_object_state(const Cdm& cdm, int n, std::vector<std::string>& wa
                      who + " position covariance entry is NaN: the 2D probability needs the position block");
   }
   ObjectState s;
-  s.state = o.state_km * 1e3;
-  if (earth_fixed(o.ref_frame())) {
-    const Vec3d omega(0.0, 0.0, constants::earth_rotation_rate);
-    s.state.tail<3>() += omega.cross(s.state.head<3>());
-  }
+  s.state = encounter_state_si(o);
   // A NaN velocity block (allowed by the reader) is treated as unknown: zero velocity uncertainty.
   Mat6d c6 = c;
   if (!c6.allFinite()) {
@@ -254,14 +250,7 @@ Assessment assess(const Cdm& cdm, const AssessmentOptions& options) {
                          ": velocities made inertial by adding omega x r; RTN axes built from the "
                          "inertial state");
   }
-  ConjunctionGeometry g;
-  g.r_primary = p.state.head<3>();
-  g.v_primary = p.state.tail<3>();
-  g.r_secondary = s.state.head<3>();
-  g.v_secondary = s.state.tail<3>();
-  g.covariance_primary_rtn = cdm.objects[0].covariance_rtn.topLeftCorner<3, 3>();
-  g.covariance_secondary_rtn = cdm.objects[1].covariance_rtn.topLeftCorner<3, 3>();
-  g.hard_body_radius = a.hard_body_radius_m;
+  const ConjunctionGeometry g = geometry_at_tca(cdm, a.hard_body_radius_m);
   const ProjectedEncounter pe = project_encounter(g);
   a.encounter = pe.encounter;  // report (issue #18)
   for (const auto& w : pe.warnings) a.warnings.push_back(w);

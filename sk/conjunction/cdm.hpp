@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sk/conjunction/encounter.hpp"
 #include "sk/core/types.hpp"
 
 namespace sk::conjunction {
@@ -77,5 +78,16 @@ struct Cdm {
 // unchanged). Anything else (RTN, a typo) is neither, and the reader refuses it.
 bool is_earth_fixed_frame(std::string_view ref_frame);
 bool is_inertial_frame(std::string_view ref_frame);
+
+// An object's state at TCA in SI (m, m/s) as the encounter models take it: the message's state, with
+// the velocity of an Earth-fixed frame made inertial by adding ω⊕ × r (the frame's rotation frozen
+// at TCA: positions, RTN axes and relative geometry are then those of the inertial frame aligned
+// with it at that instant).
+Vec6d encounter_state_si(const CdmObject& object);
+
+// Both objects' states (encounter_state_si) and RTN position covariances at TCA, with the given
+// combined hard-body radius: the ConjunctionGeometry of a message. Checks nothing; assess()
+// (sk/conjunction/assess.hpp) refuses unusable messages first.
+ConjunctionGeometry geometry_at_tca(const Cdm& cdm, double hard_body_radius_m);
 
 }  // namespace sk::conjunction

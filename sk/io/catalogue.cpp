@@ -100,4 +100,21 @@ std::vector<conjunction::CatalogueObject> read_catalogue_file(const std::string&
   return out;
 }
 
+TleElements read_element_set(const std::string& path, bool omm, int catalogue_number, std::string_view choice) {
+  std::vector<TleElements> sets;
+  if (!omm) {
+    sets = read_tle_file(path);
+  } else {
+    for (auto& m : read_omm_file(path)) sets.push_back(std::move(m.elements));
+  }
+  if (catalogue_number < 0) {
+    if (sets.size() != 1)
+      throw InputError(path, 0, "", fmt::format("the file holds {} element sets: choose one with {}", sets.size(), choice));
+    return sets.front();
+  }
+  for (const auto& t : sets)
+    if (t.catalog_number == catalogue_number) return t;
+  throw InputError(path, 0, "", fmt::format("no element set of object {} in the file", catalogue_number));
+}
+
 }  // namespace sk::io

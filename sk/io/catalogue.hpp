@@ -7,11 +7,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sk/conjunction/catalogue.hpp"
 #include "sk/conjunction/trajectory.hpp"
 #include "sk/core/epoch.hpp"
+#include "sk/orbit/tle.hpp"
 
 namespace sk::io {
 
@@ -32,5 +34,11 @@ struct CatalogueSpan {
 // malformed file (the readers' messages name file and line) and for a file with no object.
 std::vector<conjunction::CatalogueObject> read_catalogue_file(const std::string& path,
                                                               const std::optional<CatalogueSpan>& span);
+
+// The one element set of a TLE file (omm = false) or a CCSDS OMM file (KVN or XML) that a
+// propagation starts from: the file's only set, or, with catalogue_number ≥ 0, the set of that object.
+// `choice` is how the caller's user picks a set (e.g. "--tle-object"), for the message. Throws
+// InputError naming the file when it holds several sets and none is chosen, or not the chosen one.
+TleElements read_element_set(const std::string& path, bool omm, int catalogue_number, std::string_view choice);
 
 }  // namespace sk::io

@@ -33,6 +33,24 @@ FiniteBurn to_finite_burn(const Burn& b) {
   return f;
 }
 
+std::vector<Burn> burns_remaining(const std::vector<Burn>& burns, const Epoch& from, const std::optional<Epoch>& to) {
+  // 1 µs: a burn ending at `from` to the rounding of the epoch arithmetic is over.
+  constexpr double over = 1e-6;
+  std::vector<Burn> out;
+  for (Burn b : burns) {
+    if (b.end() <= from + over) continue;
+    if (to && !(b.start < *to)) continue;
+    if (b.start < from) {
+      const double done = from - b.start;
+      b.delta_v *= (b.duration - done) / b.duration;
+      b.duration -= done;
+      b.start = from;
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
 double burn_duration(double delta_v, double thrust, double mass, double isp, bool mass_depletion) {
   if (!mass_depletion) return mass * delta_v / thrust;
   const double exhaust_speed = isp * constants::standard_gravity;

@@ -83,6 +83,12 @@ ManeuverPlan finite_plan_from_impulses(const std::vector<ImpulsiveBurn>& impulse
                                        const ThrusterLayout& layout, double mass,
                                        bool mass_depletion);
 
+// What is still to be flown from `from` on of these burns: a burn already over is left out, a burn
+// under way at `from` is cut to its remainder (start `from`, its Δv in proportion to the time left),
+// and, when `to` is given, a burn starting at or after `to` is left out. The order is kept.
+std::vector<Burn> burns_remaining(const std::vector<Burn>& burns, const Epoch& from,
+                                  const std::optional<Epoch>& to = std::nullopt);
+
 // Relative loss of the sinusoidal (eccentricity, inclination) effect of a finite burn of arc
 // Δα = n Δt against the impulse at its centre, de Bruijn 2017 eq. (4.56): (Δα − 2 sin(Δα/2)) / Δα.
 double finite_burn_realisation_error(double arc);

@@ -177,17 +177,7 @@ bool truth_closest_approach(const propagate::SampledState& start, const maneuver
   const Epoch from = tca - window_s, to = tca + window_s;
   if (object.start() > from || object.end() < to || start.epoch > from + 1e-6) return false;
   // The burns still to come from `start` on (one under way there: its remainder).
-  std::vector<maneuver::Burn> burns;
-  for (maneuver::Burn b : executed) {
-    if (!(b.end() > start.epoch + 1e-6 && b.start < to)) continue;
-    if (b.start < start.epoch) {
-      const double done = start.epoch - b.start;
-      b.delta_v *= (b.duration - done) / b.duration;
-      b.duration -= done;
-      b.start = start.epoch;
-    }
-    burns.push_back(b);
-  }
+  const std::vector<maneuver::Burn> burns = maneuver::burns_remaining(executed, start.epoch, to);
   const auto truth = predictor.predict(start.epoch, start.state, start.mass, to + 1.0, burns);
   auto range = [&](double dt) {
     const Epoch t = tca + dt;

@@ -3,48 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "sk/core/error.hpp"
 #include "sk/io/scenario.hpp"
+#include "tests/hostile/scenario_edit.hpp"
 
 namespace {
 
 using namespace sk;
+using hostile::line_of;
 
-std::string leo_b1() {
-  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/leo-b1.toml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string leo_b1() { return hostile::example_text("leo-b1.toml"); }
 
-std::string edited(const std::string& from, const std::string& to) {
-  std::string t = leo_b1();
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return pos == std::string::npos ? t : t.replace(pos, from.size(), to);
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
+std::string edited(const std::string& from, const std::string& to) { return hostile::replaced(leo_b1(), from, to); }
 
 void expect_refused(const std::string& text, const std::string& key, const std::string& needle, const std::string& part) {
-  try {
-    (void)io::parse_scenario(text, "bad.toml");
-    FAIL() << "accepted (key " << key << ")";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "bad.toml");
-    EXPECT_EQ(e.key(), key) << e.what();
-    if (!needle.empty()) {
-      EXPECT_EQ(e.line(), line_of(text, needle)) << e.what();
-    }
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
+  hostile::expect_scenario_refused(text, key, needle, part);
 }
 
 TEST(HostileAocScenario, TheExampleReadsToTheAocPlanner) {

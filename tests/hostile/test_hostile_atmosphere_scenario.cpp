@@ -5,50 +5,28 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "sk/core/error.hpp"
 #include "sk/io/scenario.hpp"
+#include "tests/hostile/scenario_edit.hpp"
 #include "sk/sim/force_model.hpp"
 
 namespace {
 
 using namespace sk;
+using hostile::line_of;
 
 const std::string weather = std::string(SK_SHARED_DATA_DIR) + "/spaceweather/SpaceWeather-All-v1.2_snapshot_20200224.txt";
 
 std::string leo_b1_with(const std::string& atmosphere_lines) {
-  std::ifstream in(std::string(SK_SOURCE_DIR) + "/examples/leo-b1.toml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::string t = s.str();
-  const std::string from = "atmosphere = \"exponential\"";
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos);
-  t.replace(pos, from.size(), atmosphere_lines);
+  const std::string t = hostile::replaced(hostile::example_text("leo-b1.toml"), "atmosphere = \"exponential\"", atmosphere_lines);
   // The example's epoch (2026) is beyond the 2020 snapshot: move it into the file's span.
-  const std::string epoch = "epoch = \"2026-03-01T00:00:00\"";
-  t.replace(t.find(epoch), epoch.size(), "epoch = \"2019-03-01T00:00:00\"");
-  return t;
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  return hostile::replaced(t, "epoch = \"2026-03-01T00:00:00\"", "epoch = \"2019-03-01T00:00:00\"");
 }
 
 void expect_refused(const std::string& text, const std::string& key, const std::string& needle, const std::string& message) {
-  try {
-    (void)io::parse_scenario(text, "bad.toml");
-    FAIL() << "accepted (key " << key << ")";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "bad.toml");
-    EXPECT_EQ(e.key(), key) << e.what();
-    EXPECT_EQ(e.line(), line_of(text, needle)) << e.what();
-    EXPECT_EQ(e.message(), message) << e.what();
-  }
+  hostile::expect_scenario_refused(text, key, needle, message, "", hostile::MessageCheck::exact);
 }
 
 TEST(HostileAtmosphereScenario, ReadsNrlmsise00WithItsSpaceWeatherFile) {

@@ -142,5 +142,35 @@ TEST(Burn, RealisationErrorFollowsEquation456) {
   EXPECT_NEAR(finite_burn_realisation_error(n_geo * 2160.0), 1.03340e-3, 1e-8);
 }
 
+// What remains of a plan at an epoch: at constant thrust Δv = F t / m, so the remainder of a burn
+// under way carries the fraction of its Δv its remaining time is of its duration (by hand:
+// 600 s left of 1000 s, 0.3 of 0.5 m/s); burns over (to the microsecond) or starting at or after
+// the horizon are left out, the order is kept.
+TEST(Burn, RemainingBurnsCutTheOneUnderWay) {
+  const Epoch t0 = Epoch::from_calendar(2023, 1, 1, 0, 0, 0.0);
+  auto burn = [&](double start, double duration, double dv) {
+    Burn b;
+    b.start = t0 + start;
+    b.duration = duration;
+    b.delta_v = dv;
+    b.thrust = 0.1;
+    return b;
+  };
+  const std::vector<Burn> plan = {burn(0.0, 100.0, 0.05), burn(500.0, 1000.0, 0.5), burn(2000.0, 10.0, 0.01),
+                                  burn(5000.0, 10.0, 0.01)};
+  const auto left = burns_remaining(plan, t0 + 900.0, t0 + 5000.0);
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_EQ(left[0].start, t0 + 900.0);
+  EXPECT_DOUBLE_EQ(left[0].duration, 600.0);
+  EXPECT_DOUBLE_EQ(left[0].delta_v, 0.3);
+  EXPECT_EQ(left[0].end(), plan[1].end());
+  EXPECT_EQ(left[1].start, plan[2].start);
+  EXPECT_DOUBLE_EQ(left[1].delta_v, 0.01);
+  // without a horizon the last burn stays; a burn ending at the epoch is over
+  EXPECT_EQ(burns_remaining(plan, t0 + 900.0).size(), 3u);
+  EXPECT_EQ(burns_remaining(plan, t0 + 100.0).size(), 3u);
+  EXPECT_TRUE(burns_remaining(plan, t0 + 6000.0).empty());
+}
+
 }  // namespace
 }  // namespace sk::maneuver
