@@ -1,35 +1,45 @@
 #!/usr/bin/env python3
-"""Builds the planted object of examples/geo-screening.toml.
+"""Builds a planted object of the screening examples: an object on a collision course with a
+satellite's truth trajectory, so that the run's conjunction pipeline has a known conjunction to find.
 
-The object crosses the default satellite's truth trajectory (examples/geo-default.toml, seed 1) at
-2010-07-20T12:00:00 UTC, week 20 of the year: at that epoch it is 50 m radially above the satellite
-and moves on an orbit whose plane is turned by 5 degrees about the radial axis, so that it passes
-the satellite at about 270 m/s, mostly cross-track, as a drifting inclined object of the GEO belt
-does. Its ephemeris is two-body motion from that state (accelerations written with each state, so
-the OEM's interpolation is two-body too), from 2010-07-15T12:00 to 2010-07-24T12:00 every 600 s,
-with an RTN covariance (1-sigma 100 m radial, 1 km in-track, 100 m cross-track).
+At the TCA the object is RADIAL_OFFSET metres radially above the satellite's truth state (read from
+the run's ephemeris.oem) and moves on an orbit whose plane is turned by PLANE_TURN degrees about the
+radial axis, so the relative velocity has no radial part and the closest approach is exactly there,
+at that miss distance. Its ephemeris is two-body motion from that state (accelerations written with
+each state, so the OEM's interpolation is two-body too) over [START, STOP] every STEP seconds, with
+a diagonal RTN covariance of the given 1-sigma sizes.
+
+examples/geo-screening.toml: 50 m above the default year's truth at 2010-07-20T12:00 UTC (week 20),
+plane turned by 5 degrees (about 270 m/s, mostly cross-track, as a drifting inclined object of the
+GEO belt passes):
 
     stationkeep run examples/geo-default.toml --output /tmp/geo-default
-    python3 examples/conjunctions/make_geo_screening.py /tmp/geo-default/ephemeris.oem \\
-        examples/conjunctions/planted-object.oem
+    python3 examples/conjunctions/make_planted_object.py /tmp/geo-default/ephemeris.oem \\
+        examples/conjunctions/planted-object.oem --scenario geo-screening --tca 2010-07-20T12:00:00 \\
+        --start 2010-07-15T12:00:00 --stop 2010-07-24T12:00:00 --step 600 --radial-offset 50 \\
+        --plane-turn 5 --sigma-rtn 100 1000 100 --name PLANTED-DEBRIS --id 2010-900A
 
-The belt itself is a seeded synthetic catalogue:
+examples/leo-screening.toml: 30 m above mission B1's truth (examples/leo-b1.toml) at
+2026-03-21T06:00 UTC, plane turned by 30 degrees (about 3.9 km/s, a crossing LEO debris):
+
+    stationkeep run examples/leo-b1.toml --output /tmp/leo-b1
+    python3 examples/conjunctions/make_planted_object.py /tmp/leo-b1/ephemeris.oem \\
+        examples/conjunctions/planted-leo-object.oem --scenario leo-screening --tca 2026-03-21T06:00:00 \\
+        --start 2026-03-19T06:00:00 --stop 2026-03-23T06:00:00 --step 120 --radial-offset 30 \\
+        --plane-turn 30 --sigma-rtn 50 300 50 --name PLANTED-LEO-DEBRIS --id 2026-900A
+
+The background catalogues are seeded synthetic ones:
 
     stationkeep conjunction synthetic --geo 500 --seed 2010 --epoch 2010-02-28T00:00:00 \\
         --output examples/conjunctions/geo-belt-500.tle
+    stationkeep conjunction synthetic --leo 2000 --seed 2026 --epoch 2026-02-28T00:00:00 \\
+        --output examples/conjunctions/leo-shells-2000.tle
 """
 import datetime as dt
+import argparse
 import math
-import sys
 
 MU = 3.986004418e14  # m^3/s^2 (EGM2008/IERS 2010, the project's GM)
-TCA = "2010-07-20T12:00:00.000000"
-START = dt.datetime(2010, 7, 15, 12)
-STOP = dt.datetime(2010, 7, 24, 12)
-STEP_S = 600.0
-RADIAL_OFFSET_M = 50.0
-PLANE_TURN_DEG = 5.0
-SIGMA_RTN_M = (100.0, 1000.0, 100.0)
 
 
 def read_state(oem_path, epoch):
@@ -92,42 +102,56 @@ def kepler(r0, v0, t):
 
 
 def main():
-    if len(sys.argv) != 3:
-        raise SystemExit(__doc__)
-    r, v = read_state(sys.argv[1], TCA)
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("truth_oem", help="the satellite's truth ephemeris (a run's ephemeris.oem)")
+    p.add_argument("output", help="the planted object's OEM")
+    p.add_argument("--scenario", required=True, help="the example it is planted for (for the comment)")
+    p.add_argument("--tca", required=True, help="UTC, a state epoch of the truth ephemeris")
+    p.add_argument("--start", required=True)
+    p.add_argument("--stop", required=True)
+    p.add_argument("--step", type=float, required=True, help="s")
+    p.add_argument("--radial-offset", type=float, required=True, help="m")
+    p.add_argument("--plane-turn", type=float, required=True, help="deg")
+    p.add_argument("--sigma-rtn", type=float, nargs=3, required=True, help="m")
+    p.add_argument("--name", required=True)
+    p.add_argument("--id", required=True)
+    a = p.parse_args()
+    tca_text = dt.datetime.fromisoformat(a.tca).isoformat() + ".000000"
+    tca = dt.datetime.fromisoformat(a.tca)
+    start, stop = dt.datetime.fromisoformat(a.start), dt.datetime.fromisoformat(a.stop)
+    r, v = read_state(a.truth_oem, tca_text)
     radial = unit(r)
-    r_obj = [r[i] + RADIAL_OFFSET_M * radial[i] for i in range(3)]
-    v_obj = rotate(v, radial, math.radians(PLANE_TURN_DEG))
-    tca = dt.datetime(2010, 7, 20, 12)
+    r_obj = [r[i] + a.radial_offset * radial[i] for i in range(3)]
+    v_obj = rotate(v, radial, math.radians(a.plane_turn))
     lines = [
         "CCSDS_OEM_VERS = 2.0",
-        "COMMENT planted object of examples/geo-screening.toml (examples/conjunctions/make_geo_screening.py):",
-        f"COMMENT {RADIAL_OFFSET_M:g} m radially above the geo-default truth at {TCA} UTC, plane turned by",
-        f"COMMENT {PLANE_TURN_DEG:g} deg about the radial axis; two-body motion",
-        "CREATION_DATE = 2010-07-15T12:00:00.000",
+        f"COMMENT planted object of examples/{a.scenario}.toml (examples/conjunctions/make_planted_object.py):",
+        f"COMMENT {a.radial_offset:g} m radially above the satellite's truth at {tca_text} UTC, plane turned by",
+        f"COMMENT {a.plane_turn:g} deg about the radial axis; two-body motion",
+        f"CREATION_DATE = {start.isoformat()}.000",
         "ORIGINATOR = stationkeep-example",
         "",
         "META_START",
-        "OBJECT_NAME = PLANTED-DEBRIS",
-        "OBJECT_ID = 2010-900A",
+        f"OBJECT_NAME = {a.name}",
+        f"OBJECT_ID = {a.id}",
         "CENTER_NAME = EARTH",
         "REF_FRAME = GCRF",
         "TIME_SYSTEM = UTC",
-        f"START_TIME = {START.isoformat()}.000000",
-        f"STOP_TIME = {STOP.isoformat()}.000000",
+        f"START_TIME = {start.isoformat()}.000000",
+        f"STOP_TIME = {stop.isoformat()}.000000",
         "META_STOP",
         "",
     ]
-    t = START
-    while t <= STOP:
+    t = start
+    while t <= stop:
         p, w = kepler(r_obj, v_obj, (t - tca).total_seconds())
         rn = norm(p)
         acc = [-MU * x / rn**3 for x in p]
         vals = [x / 1e3 for x in p] + [x / 1e3 for x in w] + [x / 1e3 for x in acc]
         lines.append(t.isoformat() + ".000000 " + " ".join(f"{x:.12e}" for x in vals))
-        t += dt.timedelta(seconds=STEP_S)
-    lines += ["", "COVARIANCE_START", f"EPOCH = {TCA}", "COV_REF_FRAME = RTN"]
-    var = [s * s / 1e6 for s in SIGMA_RTN_M]  # km^2
+        t += dt.timedelta(seconds=a.step)
+    lines += ["", "COVARIANCE_START", f"EPOCH = {tca_text}", "COV_REF_FRAME = RTN"]
+    var = [s * s / 1e6 for s in a.sigma_rtn]  # km^2
     n_rad_s = math.sqrt(MU / norm(r_obj) ** 3)
     rows = []
     for i in range(6):
@@ -139,7 +163,7 @@ def main():
                 row.append(0.0)
         rows.append(" ".join(f"{x:.6e}" for x in row))
     lines += rows + ["COVARIANCE_STOP", ""]
-    with open(sys.argv[2], "w") as f:
+    with open(a.output, "w") as f:
         f.write("\n".join(lines))
 
 

@@ -17,6 +17,7 @@
 #include "sk/core/constants.hpp"
 #include "sk/core/error.hpp"
 #include "sk/io/cdm.hpp"
+#include "sk/core/output_text.hpp"
 #include "sk/io/cdm_screening.hpp"
 #include "sk/io/oem.hpp"
 #include "sk/io/results_directory.hpp"
@@ -28,14 +29,6 @@ namespace sk::io {
 namespace {
 
 using constants::deg;
-
-std::string csv_field(const std::string& s) {
-  // Names are checked by the scenario reader (no control characters); quote the CSV separator.
-  if (s.find_first_of(",\"") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 // CCSDS 502.0-B-2 OEM of the truth, one segment per satellite, GCRF, UTC (the project's OEM writer).
 Oem ephemeris_oem(const sim::RunResults& r) {
@@ -181,9 +174,7 @@ std::string plans_csv(const sim::RunResults& r) {
 // The conjunction pipeline: one row per assessment (a conjunction seen from several planning epochs
 // has one row each), with the CDM written for it.
 std::string conjunction_cdm_name(std::size_t index, const sim::ConjunctionRecord& r) {
-  std::string id;
-  for (char c : r.object.id) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  return fmt::format("cdm-{:04d}-{}.kvn", index + 1, id.empty() ? "object" : id.substr(0, 40));
+  return fmt::format("cdm-{:04d}-{}.kvn", index + 1, file_name_token(r.object.id));
 }
 
 std::string conjunctions_csv(const sim::RunResults& r) {
@@ -318,9 +309,29 @@ std::string summary_table(const sim::RunResults& r) {
     s += fmt::format("  {:<28}{:>10.3f}{:>12}\n", "total", m.dv_total, m.firings_total);
     s += "  ---------------------------------------------------\n";
     s += fmt::format("  {:<28}{:>10.3f} kg\n", "propellant", m.propellant_mass);
-    s += fmt::format("  {:<28}{:>10.4f} deg\n", "max |longitude deviation|", m.max_abs_longitude_offset / deg);
-    s += fmt::format("  {:<28}{:>10.4f} deg\n", "max |latitude|", m.max_abs_latitude / deg);
-    s += fmt::format("  {:<28}{:>10.0f} s\n", "time outside the box", m.time_outside_box);
+    if (sat.leo) {
+      // The ground track at the nodes (Cavallari 2019): a GEO box means nothing here.
+      const sim::LeoGroundTrackMetrics& g = *sat.leo;
+      auto pct = [&](int n) { return g.nodes > 0 ? 100.0 * n / g.nodes : 0.0; };
+      s += fmt::format("  {:<28}{:>10.1f} % of {} nodes\n", fmt::format("in-track inside {:.0f} m", g.s1), pct(g.inside_s1), g.nodes);
+      s += fmt::format("  {:<28}{:>10.1f} %\n", fmt::format("in-track inside {:.0f} m", g.s2), pct(g.inside_s2));
+      s += fmt::format("  {:<28}{:>10.1f} %\n", fmt::format("cross-track inside {:.0f} m", g.s), pct(g.inside_s));
+      s += fmt::format("  {:<28}{:>10.0f} m\n", "max |in-track deviation|", g.max_abs_in_track);
+      s += fmt::format("  {:<28}{:>10.0f} m\n", "max |cross-track deviation|", g.max_abs_cross_track);
+    } else {
+      s += fmt::format("  {:<28}{:>10.4f} deg\n", "max |longitude deviation|", m.max_abs_longitude_offset / deg);
+      s += fmt::format("  {:<28}{:>10.4f} deg\n", "max |latitude|", m.max_abs_latitude / deg);
+      s += fmt::format("  {:<28}{:>10.0f} s\n", "time outside the box", m.time_outside_box);
+    }
+    if (!sat.conjunctions.empty()) {
+      int above = 0, avoided = 0;
+      for (const auto& c : sat.conjunctions) {
+        above += c.above_threshold ? 1 : 0;
+        avoided += c.avoidance_dv > 0.0 ? 1 : 0;
+      }
+      s += fmt::format("  {:<28}{:>10} ({} above the threshold, {} avoidances)\n", "conjunction assessments",
+                       sat.conjunctions.size(), above, avoided);
+    }
     for (const auto& w : sat.warnings) s += "  warning: " + w + "\n";
   }
   if (const auto closest = r.closest_pair())

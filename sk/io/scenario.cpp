@@ -567,6 +567,9 @@ sim::ConjunctionSettings parse_conjunctions(StrictTable t, const std::string& ba
   sim::ConjunctionSettings c;
   c.look_ahead = t.bounded("look_ahead_days", 7.0, 0.0, 60.0, true) * day;
   if (c.look_ahead < 3600.0) t.fail("look_ahead_days", "must be at least one hour");
+  c.screening_interval = t.bounded("screening_interval_hours", 0.0, 0.0, 24.0 * 60.0) * 3600.0;
+  if (c.screening_interval > c.look_ahead)
+    t.fail("screening_interval_hours", "must not exceed look_ahead_days (a conjunction could fall between two screenings)");
   if (t.has("volume_m")) {
     const Vec3d v = t.vector3("volume_m");
     for (int i = 0; i < 3; ++i)

@@ -80,6 +80,7 @@ struct SatelliteLoop {
     std::vector<maneuver::Burn> burns;
   };
   std::vector<Avoidance> avoidances;
+  std::optional<Epoch> last_screening;  // planning epoch of the last screening of the plan
   const geo::Slot* slot = nullptr;
 };
 
@@ -260,16 +261,7 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
   auto pending_burns = [&]() {
     std::vector<maneuver::Burn> out;
     for (const auto& a : l.avoidances)
-      for (maneuver::Burn b : a.burns) {
-        if (b.end() <= now + 1e-6) continue;
-        if (b.start < now) {
-          const double done = now - b.start;
-          b.delta_v *= (b.duration - done) / b.duration;
-          b.duration -= done;
-          b.start = now;
-        }
-        out.push_back(b);
-      }
+      for (const auto& b : maneuver::burns_remaining(a.burns, now)) out.push_back(b);
     return out;
   };
   // "geo" holds the station-keeping correction of its window (Dani 2022 ch. 4): the planner's own
@@ -286,6 +278,10 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
     std::sort(burns.begin(), burns.end(), [](const auto& x, const auto& y) { return x.start < y.start; });
     return l.predictor->predict(now, context.estimated_state, context.mass, now + cs.look_ahead, burns);
   };
+  // The operator's screening cadence: between screenings the plan goes as it is (with the earlier
+  // avoidances' burns, queued in the truth already, and their windows kept free above).
+  if (l.last_screening && now - *l.last_screening < cs.screening_interval - 1e-6) return;
+  l.last_screening = now;
   const auto prediction = predict(plan.burns);
   // The operator's uncertainty of the estimate: the orbit-determination model's covariance, or
   // with perfect orbit determination (the truth as estimate) de Bruijn 2017 Table 2.5's all the same.

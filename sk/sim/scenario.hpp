@@ -166,6 +166,10 @@ struct ConjunctionSettings {
   std::vector<std::string> files;  // where they came from, for the results
   conjunction::ScreeningVolume volume;
   double look_ahead = 7.0 * 86400.0;  // s after each planning epoch
+  // s: how often the plan is screened: at the first planning epoch at least this long after the last
+  // screening (operators screen once to a few times a day; a LEO planner plans at every node).
+  // 0: at every planning epoch.
+  double screening_interval = 0.0;
   double coarse_step = 600.0;         // s, the screening sieve (sk/conjunction/screening.hpp)
   double fine_step = 20.0;            // s
   double hard_body_radius = 20.0;     // m, combined

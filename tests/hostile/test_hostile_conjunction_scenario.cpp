@@ -11,44 +11,23 @@
 
 #include "sk/core/error.hpp"
 #include "sk/io/scenario.hpp"
+#include "tests/hostile/scenario_edit.hpp"
 
 namespace {
 
 using namespace sk;
+using hostile::line_of;
 
 const std::string examples = std::string(SK_SOURCE_DIR) + "/examples";
 
-std::string screening_example() {
-  std::ifstream in(examples + "/geo-screening.toml");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string screening_example() { return hostile::example_text("geo-screening.toml"); }
 
 std::string edited(const std::string& from, const std::string& to) {
-  std::string t = screening_example();
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return pos == std::string::npos ? t : t.replace(pos, from.size(), to);
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  const auto pos = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  return hostile::replaced(screening_example(), from, to);
 }
 
 void expect_refused(const std::string& text, const std::string& key, const std::string& needle, const std::string& part) {
-  try {
-    (void)io::parse_scenario(text, "bad.toml", examples);
-    FAIL() << "accepted (key " << key << ")";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "bad.toml") << e.what();
-    EXPECT_EQ(e.key(), key) << e.what();
-    if (!needle.empty()) {
-      EXPECT_EQ(e.line(), line_of(text, needle)) << e.what();
-    }
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
+  hostile::expect_scenario_refused(text, key, needle, part, examples);
 }
 
 TEST(HostileConjunctionScenario, TheExampleReadsItsCatalogue) {
@@ -95,6 +74,12 @@ TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
   expect_refused(edited("avoidance_max_acceleration_mps2 = 6.7e-5", "avoidance_max_acceleration_mps2 = -1"),
                  "conjunctions.avoidance_max_acceleration_mps2", "avoidance_max_acceleration_mps2 = -1", "");
   expect_refused(edited("avoidance_isp_s = 1500 ", "avoidance_isp_s = 1e9 "), "conjunctions.avoidance_isp_s", "avoidance_isp_s = 1e9", "");
+  // The screening cadence: hours, from 0 (every plan) to 60 days, and never longer than the look-ahead.
+  for (const char* bad : {"-1", "nan", "1e9", "\"daily\""})
+    expect_refused(edited("look_ahead_days = 7 ", std::string("look_ahead_days = 7\nscreening_interval_hours = ") + bad + " "),
+                   "conjunctions.screening_interval_hours", "screening_interval_hours", "");
+  expect_refused(edited("look_ahead_days = 7 ", "look_ahead_days = 7\nscreening_interval_hours = 169 "),
+                 "conjunctions.screening_interval_hours", "screening_interval_hours", "must not exceed look_ahead_days");
   expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = []"),
                  "conjunctions.catalogue", "catalogue = []", "no catalogue file");
   expect_refused(edited("catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]", "catalogue = [3]"),

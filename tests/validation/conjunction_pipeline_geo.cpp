@@ -21,6 +21,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "sk/conjunction/assess.hpp"
@@ -91,6 +94,74 @@ TEST(ConjunctionPipelineGeo, FindsThePlantedConjunctionAndAvoidsIt) {
   EXPECT_NEAR(m.dv_cam, cam, 1e-9);
   EXPECT_NEAR(m.dv_cam, first.avoidance_dv, 1e-6);
   EXPECT_EQ(m0.dv_cam, 0.0);
+}
+
+// Two conjunctions whose avoidances would overlap: the planted object and an exact copy of it under
+// another designation (same ephemeris, so the same encounter). One avoidance at a time (the CAM
+// thruster cannot fly two profiles at once): the first is merged, the second is reported as not
+// merged, and — the outside truth being that both objects fly the same trajectory — the truth
+// passes both at the same, avoided, distance. The run stops 5 months in (after week 20) and the belt
+// is left out, to keep the test short.
+TEST(ConjunctionPipelineGeo, OverlappingAvoidancesAreMergedOneAtATime) {
+  const std::string examples = std::string(SK_SOURCE_DIR) + "/examples";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sk-validation-conjunction-overlap";
+  std::filesystem::create_directories(dir);
+  std::string oem;
+  {
+    std::ifstream in(examples + "/conjunctions/planted-object.oem");
+    std::ostringstream text;
+    text << in.rdbuf();
+    oem = text.str();
+  }
+  const auto replace = [](std::string t, const std::string& from, const std::string& to) {
+    const auto pos = t.find(from);
+    EXPECT_NE(pos, std::string::npos) << from;
+    return pos == std::string::npos ? t : t.replace(pos, from.size(), to);
+  };
+  const std::string copy = (dir / "planted-copy.oem").string();
+  std::ofstream(copy) << replace(replace(oem, "OBJECT_NAME = PLANTED-DEBRIS", "OBJECT_NAME = PLANTED-COPY"),
+                                 "OBJECT_ID = 2010-900A", "OBJECT_ID = 2010-901A");
+  std::string text;
+  {
+    std::ifstream in(examples + "/geo-screening.toml");
+    std::ostringstream t;
+    t << in.rdbuf();
+    text = t.str();
+  }
+  text = replace(text, "duration_days = 364", "duration_days = 150");
+  text = replace(text, "catalogue = [\"conjunctions/geo-belt-500.tle\", \"conjunctions/planted-object.oem\"]",
+                 "catalogue = [\"conjunctions/planted-object.oem\", \"" + copy + "\"]");
+  const sim::Scenario scenario = io::parse_scenario(text, "overlap.toml", examples);
+  const sim::RunResults r = sim::run(scenario);
+  const sim::SatelliteResults& sat = r.satellites.at(0);
+  const Epoch planted = Epoch::from_calendar(2010, 7, 20, 12);
+  const sim::ConjunctionRecord *merged = nullptr, *refused = nullptr;
+  std::vector<double> truth_miss;
+  for (const sim::ConjunctionRecord& c : sat.conjunctions) {
+    if (std::abs(c.approach.tca - planted) > 60.0) continue;
+    if (c.action.rfind("avoidance (ptpm)", 0) == 0) {
+      EXPECT_EQ(merged, nullptr) << "a second avoidance was merged: " << c.object.name;
+      merged = &c;
+    }
+    if (c.action.find("would overlap") != std::string::npos) refused = &c;
+    if (!std::isnan(c.truth_miss_distance)) truth_miss.push_back(c.truth_miss_distance);
+  }
+  ASSERT_NE(merged, nullptr);
+  ASSERT_NE(refused, nullptr);
+  EXPECT_NE(refused->object.name, merged->object.name);
+  EXPECT_NE(refused->action.find("not merged"), std::string::npos) << refused->action;
+  EXPECT_NE(refused->action.find(merged->object.name), std::string::npos) << refused->action;
+  bool warned = false;
+  for (const auto& w : sat.warnings) warned = warned || w.find("was not merged") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // One design's Δv flown, and every truth miss of either object the avoided one.
+  EXPECT_NEAR(sat.metrics.dv_cam, merged->avoidance_dv, 1e-6);
+  ASSERT_GE(truth_miss.size(), 2u);
+  for (double m : truth_miss) {
+    EXPECT_NEAR(m, merged->truth_miss_distance, 1e-6);
+    EXPECT_GT(m, 50.0 * scenario.conjunctions->hard_body_radius);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
