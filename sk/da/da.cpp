@@ -21,46 +21,106 @@ const ContextPtr& common_context(const DA& a, const DA& b) {
   return a.context() ? a.context() : b.context();
 }
 
-// r += a * b truncated at the order of the algebra. Work is restricted to pairs of monomials whose
-// degrees respect both operands' degree bounds and the truncation order; the inner loop runs over a
-// contiguous block of b's low-half monomials and scatters into r through the low-half addition table
-// (index(e_a + e_b) = base[hi_a + hi_b] + add_lo[lo_a][lo_b]). Zero coefficients of a are skipped.
+// r += a * b truncated at the order of the algebra (two-half kernel). For every pair of high-half
+// monomials (ha, hb) whose degrees fit, the block of a at ha times the block of b at hb is a product of
+// two polynomials in the low-half variables, truncated at rem = o - deg(ha) - deg(hb), added into the
+// block of r at ha + hb. Within that block product, each pair of low-half monomials (la, lb) is
+// visited once, and the operand whose monomial has the lower degree drives the outer loop: pairs with
+// deg(la) <= deg(lb) run as "for la: for lb", the others as "for lb: for la". The inner loop then
+// always spans at least the degrees from the outer monomial's up to rem minus it, instead of
+// collapsing to one or two iterations when the outer monomial's degree is close to rem (half of all
+// inner loops had length 1 in the 10-variable Fateman product before). It scatters into r through the
+// low-half addition table (index(e_a + e_b) = base[hi_a + hi_b] + add_lo[lo_a][lo_b], a symmetric
+// table, so the row of either operand serves); when the outer monomial is the low-half constant (rank
+// 0) the row is the identity and the loop is a contiguous multiply-add. Two outer monomials of one
+// degree are processed together (they have the same inner range) to share the loads of the inner
+// operand. Zero coefficients of the outer operand are skipped.
 //
-// o is the highest degree of the result that is wanted (the truncation order, or less when the caller
-// knows that higher terms will be dropped later, as inside Horner's scheme).
+// Work is restricted to monomial pairs whose degrees respect both operands' degree bounds and o, the
+// highest degree of the result that is wanted (the truncation order, or less when the caller knows
+// that higher terms will be dropped later, as inside Horner's scheme). Which pairs are visited, and in
+// which order they reach a given coefficient of r, depends on degrees only, so a product truncated at
+// o' < order gives the kept coefficients of the full product bit for bit.
+
+
+// R[row_k[j]] += c_k * inner[j] for j in [jb, je), for one or two outer monomials (row == nullptr:
+// the identity row of the low-half constant).
+inline void scatter_one(double* __restrict R, const int* __restrict row, double c,
+                        const double* __restrict inner, int jb, int je) {
+  if (row == nullptr) {
+    for (int j = jb; j < je; ++j) R[j] += c * inner[j];
+  } else {
+    for (int j = jb; j < je; ++j) R[row[j]] += c * inner[j];
+  }
+}
+
+inline void scatter_two(double* __restrict R, const int* __restrict row1, double c1,
+                        const int* __restrict row2, double c2, const double* __restrict inner, int jb,
+                        int je) {
+  for (int j = jb; j < je; ++j) {
+    const double x = inner[j];
+    R[row1[j]] += c1 * x;
+    R[row2[j]] += c2 * x;
+  }
+}
+
+// All outer monomials of low-half degree d (ranks [ob, oe)) times the inner operand over ranks
+// [jb, je), two at a time.
+inline void low_degree_block(const Context::Half& L, double* R, const double* outer, int ob, int oe,
+                             const double* inner, int jb, int je) {
+  int pending = -1;
+  for (int k = ob; k < oe; ++k) {
+    if (outer[k] == 0.0) continue;
+    if (k == 0) {  // the low-half constant: identity row
+      scatter_one(R, nullptr, outer[0], inner, jb, je);
+      continue;
+    }
+    if (pending < 0) {
+      pending = k;
+      continue;
+    }
+    scatter_two(R, L.add.data() + L.add_offset[pending], outer[pending], L.add.data() + L.add_offset[k],
+                outer[k], inner, jb, je);
+    pending = -1;
+  }
+  if (pending >= 0)
+    scatter_one(R, L.add.data() + L.add_offset[pending], outer[pending], inner, jb, je);
+}
+
 void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
                      int bmin, int bmax, double* r, int o) {
   const Context::Half& L = ctx.lo();
   const Context::Half& H = ctx.hi();
   if (amin + bmin > o) return;
+  // first rank of low-half degree d, 0 <= d <= order + 1
+  auto low_begin = [&](int d) { return d == 0 ? 0 : L.count_upto[d - 1]; };
   for (int ha = 0; ha < H.count; ++ha) {
     const int dha = H.degree[ha];
     if (dha > amax || dha > o) break;
-    const int la_deg_min = std::max(0, amin - dha);
-    const int la_deg_max = amax - dha;
     const double* a_block = pa + ctx.block_base(ha);
     const int* hi_sum = H.add.data() + H.add_offset[ha];
     const int nhb = H.count_upto[std::min(o - dha, bmax)];
     for (int hb = 0; hb < nhb; ++hb) {
       const int dhb = H.degree[hb];
       const int rem = o - dha - dhb;
-      const int la_top = std::min(rem, la_deg_max);
-      if (la_top < la_deg_min) continue;
-      const int lb_deg_min = std::max(0, bmin - dhb);
-      const int lb_cap = bmax - dhb;
-      const double* __restrict b_block = pb + ctx.block_base(hb);
-      double* __restrict r_block = r + ctx.block_base(hi_sum[hb]);
-      const int la_begin = la_deg_min > 0 ? L.count_upto[la_deg_min - 1] : 0;
-      const int la_end = L.count_upto[la_top];
-      for (int la = la_begin; la < la_end; ++la) {
-        const double c = a_block[la];
-        if (c == 0.0) continue;
-        const int lb_deg_max = std::min(rem - L.degree[la], lb_cap);
-        if (lb_deg_max < lb_deg_min) continue;
-        const int jb = lb_deg_min > 0 ? L.count_upto[lb_deg_min - 1] : 0;
-        const int je = L.count_upto[lb_deg_max];
-        const int* __restrict row = L.add.data() + L.add_offset[la];
-        for (int j = jb; j < je; ++j) r_block[row[j]] += c * b_block[j];
+      const int a_lo = std::max(0, amin - dha), a_hi = std::min(rem, amax - dha);
+      const int b_lo = std::max(0, bmin - dhb), b_hi = std::min(rem, bmax - dhb);
+      if (a_lo > a_hi || b_lo > b_hi || a_lo + b_lo > rem) continue;
+      const double* b_block = pb + ctx.block_base(hb);
+      double* r_block = r + ctx.block_base(hi_sum[hb]);
+      // pairs with deg(la) <= deg(lb): a drives
+      for (int d = a_lo; d <= a_hi; ++d) {
+        const int lb_top = std::min(b_hi, rem - d), lb_bottom = std::max(b_lo, d);
+        if (lb_top < lb_bottom) continue;
+        low_degree_block(L, r_block, a_block, low_begin(d), low_begin(d + 1), b_block,
+                         low_begin(lb_bottom), low_begin(lb_top + 1));
+      }
+      // pairs with deg(la) > deg(lb): b drives
+      for (int d = b_lo; d <= b_hi; ++d) {
+        const int la_top = std::min(a_hi, rem - d), la_bottom = std::max(a_lo, d + 1);
+        if (la_top < la_bottom) continue;
+        low_degree_block(L, r_block, b_block, low_begin(d), low_begin(d + 1), a_block,
+                         low_begin(la_bottom), low_begin(la_top + 1));
       }
     }
   }
