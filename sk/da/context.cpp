@@ -101,6 +101,19 @@ Context::Context(int order, int nvars) : order_(order), nvars_(nvars) {
   build_half(lo_, n_lo_);
   build_half(hi_, n_hi_);
 
+  hi_pair_begin_.assign(hi_.count + 1, 0);
+  for (int ha = 0; ha < hi_.count; ++ha)
+    for (int hb = 0; hb < hi_.count_upto[order_ - hi_.degree[ha]]; ++hb)
+      ++hi_pair_begin_[hi_.add[hi_.add_offset[ha] + hb] + 1];
+  for (int h = 0; h < hi_.count; ++h) hi_pair_begin_[h + 1] += hi_pair_begin_[h];
+  hi_pairs_.resize(hi_pair_begin_[hi_.count]);
+  {
+    std::vector<int> fill(hi_pair_begin_.begin(), hi_pair_begin_.end() - 1);
+    for (int ha = 0; ha < hi_.count; ++ha)
+      for (int hb = 0; hb < hi_.count_upto[order_ - hi_.degree[ha]]; ++hb)
+        hi_pairs_[fill[hi_.add[hi_.add_offset[ha] + hb]]++] = {ha, hb};
+  }
+
   block_base_.resize(hi_.count);
   for (int h = 0; h < hi_.count; ++h) {
     block_base_[h] = size_;

@@ -54,6 +54,15 @@ class Context {
   const Half& hi() const { return hi_; }
   // First coefficient index of the block of high-half monomial h (its low parts follow by rank).
   int block_base(int h) const { return block_base_[h]; }
+  // Every pair of high-half monomials (a, b) with a + b = h, sorted by the rank of a (hence by its
+  // degree): the product kernel visits the result's blocks one at a time and fuses two pairs of equal
+  // degrees that add into the same block.
+  struct HiPair {
+    int a, b;
+  };
+  std::span<const HiPair> hi_pairs(int h) const {
+    return {hi_pairs_.data() + hi_pair_begin_[h], hi_pairs_.data() + hi_pair_begin_[h + 1]};
+  }
 
   // Full table of exponent sums, built when it has at most max_pair_table entries (small algebras
   // such as 12 variables at order 4, where the two-half kernel's inner loops would be too short):
@@ -66,6 +75,8 @@ class Context {
   int order_, nvars_, n_lo_, n_hi_, size_ = 0, key_bits_ = 0;
   Half lo_, hi_;
   std::vector<int> block_base_;
+  std::vector<int> hi_pair_begin_;
+  std::vector<HiPair> hi_pairs_;
   std::vector<std::uint8_t> exponents_;
   std::vector<int> degree_, by_degree_, degree_begin_, parent_, parent_var_;
   std::vector<std::int64_t> pair_offset_;

@@ -21,107 +21,183 @@ const ContextPtr& common_context(const DA& a, const DA& b) {
   return a.context() ? a.context() : b.context();
 }
 
-// r += a * b truncated at the order of the algebra (two-half kernel). For every pair of high-half
-// monomials (ha, hb) whose degrees fit, the block of a at ha times the block of b at hb is a product of
-// two polynomials in the low-half variables, truncated at rem = o - deg(ha) - deg(hb), added into the
-// block of r at ha + hb. Within that block product, each pair of low-half monomials (la, lb) is
-// visited once, and the operand whose monomial has the lower degree drives the outer loop: pairs with
-// deg(la) <= deg(lb) run as "for la: for lb", the others as "for lb: for la". The inner loop then
-// always spans at least the degrees from the outer monomial's up to rem minus it, instead of
-// collapsing to one or two iterations when the outer monomial's degree is close to rem (half of all
-// inner loops had length 1 in the 10-variable Fateman product before). It scatters into r through the
-// low-half addition table (index(e_a + e_b) = base[hi_a + hi_b] + add_lo[lo_a][lo_b], a symmetric
-// table, so the row of either operand serves); when the outer monomial is the low-half constant (rank
-// 0) the row is the identity and the loop is a contiguous multiply-add. Two outer monomials of one
-// degree are processed together (they have the same inner range) to share the loads of the inner
-// operand. Zero coefficients of the outer operand are skipped.
+// r += a * b truncated at the order of the algebra (two-half kernel). Every coefficient index is
+// base[high-half part] + rank[low-half part], so the product splits into products of blocks: the
+// block of a at the high-half monomial ha times the block of b at hb is a product of two polynomials
+// in the low-half variables, truncated at rem = o - deg(ha) - deg(hb), added into the block of r at
+// h = ha + hb. The kernel visits the blocks of r one at a time (Context::hi_pairs(h) lists the
+// pairs (ha, hb) adding up to h) and keeps them hot in cache.
+//
+// Within a block product each pair of low-half monomials (la, lb) is visited once, and the operand
+// whose monomial has the lower degree drives the outer loop: pairs with deg(la) <= deg(lb) run as
+// "for la: for lb", the others as "for lb: for la". The inner loop then spans at least the degrees
+// from the outer monomial's up to rem minus it (with a fixed outer operand, half of the inner loops
+// of the 10-variable Fateman product had one iteration). It scatters into r through the low-half
+// addition table (index(e_a + e_b) = base[h] + add_lo[lo_a][lo_b]; the table is symmetric, so the row
+// of either operand serves); for the low-half constant (rank 0) the row is the identity and the loop
+// is a contiguous multiply-add.
+//
+// The scatter loop is bound by memory accesses (a row index, a load and a store of r per
+// multiply-add), so work is fused where it shares them: up to four pairs (ha, hb), (ha', hb'), ...
+// with the same sum and the same degrees have the same low-half ranges and add into the same
+// coefficients of r: r[row[j]] += (a[la] b[j] + a'[la] b'[j]) + (...) costs one index, one load and
+// one store for up to four products; and two outer monomials of one degree share the loads of the
+// inner operands. An outer monomial is skipped only when its coefficients in all fused pairs are zero
+// (multiplying by a zero adds a zero: with finite operands the result is the same).
 //
 // Work is restricted to monomial pairs whose degrees respect both operands' degree bounds and o, the
 // highest degree of the result that is wanted (the truncation order, or less when the caller knows
-// that higher terms will be dropped later, as inside Horner's scheme). Which pairs are visited, and in
-// which order they reach a given coefficient of r, depends on degrees only, so a product truncated at
-// o' < order gives the kept coefficients of the full product bit for bit.
+// that higher terms will be dropped later, as inside Horner's scheme). Which pairs are visited, how
+// they are fused and in which order they reach a given coefficient of r depends on degrees only, so
+// a product truncated at o' < order gives the kept coefficients of the full product bit for bit.
+// The order of summation differs from the textbook order: every coefficient is the same sum of
+// products, rounded in another order (tests/unit/da/test_product_kernel.cpp bounds the difference).
 
+// One fused group of M block pairs: outer operand blocks o[0..M) and inner operand blocks i[0..M).
+template <int M>
+struct BlockGroup {
+  const double* o[M];
+  const double* i[M];
+};
 
-// R[row_k[j]] += c_k * inner[j] for j in [jb, je), for one or two outer monomials (row == nullptr:
-// the identity row of the low-half constant).
-inline void scatter_one(double* __restrict R, const int* __restrict row, double c,
-                        const double* __restrict inner, int jb, int je) {
+// sum over the group of c[m] x[m][j], added pairwise
+template <int M>
+inline double fused(const double* c, const double* const* x, int j) {
+  if constexpr (M == 1)
+    return c[0] * x[0][j];
+  else if constexpr (M == 2)
+    return c[0] * x[0][j] + c[1] * x[1][j];
+  else
+    return (c[0] * x[0][j] + c[1] * x[1][j]) + (c[2] * x[2][j] + c[3] * x[3][j]);
+}
+
+template <int M>
+inline void scatter_one(double* __restrict R, const int* __restrict row, const double* c,
+                        const double* const* x, int jb, int je) {
+  double cc[M];
+  const double* xx[M];
+  for (int m = 0; m < M; ++m) {
+    cc[m] = c[m];
+    xx[m] = x[m];
+  }
   if (row == nullptr) {
-    for (int j = jb; j < je; ++j) R[j] += c * inner[j];
+    for (int j = jb; j < je; ++j) R[j] += fused<M>(cc, xx, j);
   } else {
-    for (int j = jb; j < je; ++j) R[row[j]] += c * inner[j];
+    for (int j = jb; j < je; ++j) R[row[j]] += fused<M>(cc, xx, j);
   }
 }
 
-inline void scatter_two(double* __restrict R, const int* __restrict row1, double c1,
-                        const int* __restrict row2, double c2, const double* __restrict inner, int jb,
+template <int M>
+inline void scatter_two(double* __restrict R, const int* __restrict row, const double* c,
+                        const int* __restrict rowp, const double* cp, const double* const* x, int jb,
                         int je) {
+  double cc[M], ccp[M];
+  const double* xx[M];
+  for (int m = 0; m < M; ++m) {
+    cc[m] = c[m];
+    ccp[m] = cp[m];
+    xx[m] = x[m];
+  }
   for (int j = jb; j < je; ++j) {
-    const double x = inner[j];
-    R[row1[j]] += c1 * x;
-    R[row2[j]] += c2 * x;
+    const double f = fused<M>(cc, xx, j), fp = fused<M>(ccp, xx, j);
+    R[row[j]] += f;
+    R[rowp[j]] += fp;
   }
 }
 
-// All outer monomials of low-half degree d (ranks [ob, oe)) times the inner operand over ranks
-// [jb, je), two at a time.
-inline void low_degree_block(const Context::Half& L, double* R, const double* outer, int ob, int oe,
-                             const double* inner, int jb, int je) {
+// The outer monomials of one low-half degree (ranks [ob, oe)) times the inner operand over ranks
+// [jb, je), two outer monomials at a time.
+template <int M>
+inline void low_degree_block(const Context::Half& L, double* R, const double* const* outer, int ob,
+                             int oe, const double* const* inner, int jb, int je) {
   int pending = -1;
+  double cp[M] = {};
   for (int k = ob; k < oe; ++k) {
-    if (outer[k] == 0.0) continue;
+    double c[M];
+    bool any = false;
+    for (int m = 0; m < M; ++m) {
+      c[m] = outer[m][k];
+      any = any || c[m] != 0.0;
+    }
+    if (!any) continue;
     if (k == 0) {  // the low-half constant: identity row
-      scatter_one(R, nullptr, outer[0], inner, jb, je);
+      scatter_one<M>(R, nullptr, c, inner, jb, je);
       continue;
     }
     if (pending < 0) {
       pending = k;
+      for (int m = 0; m < M; ++m) cp[m] = c[m];
       continue;
     }
-    scatter_two(R, L.add.data() + L.add_offset[pending], outer[pending], L.add.data() + L.add_offset[k],
-                outer[k], inner, jb, je);
+    scatter_two<M>(R, L.add.data() + L.add_offset[pending], cp, L.add.data() + L.add_offset[k], c,
+                   inner, jb, je);
     pending = -1;
   }
-  if (pending >= 0)
-    scatter_one(R, L.add.data() + L.add_offset[pending], outer[pending], inner, jb, je);
+  if (pending >= 0) scatter_one<M>(R, L.add.data() + L.add_offset[pending], cp, inner, jb, je);
+}
+
+// a-blocks times b-blocks of a group into R; low-half degree ranges [a_lo, a_hi] and [b_lo, b_hi]
+// (the same for every pair of a group), truncated at degree sum rem.
+template <int M>
+inline void block_product(const Context::Half& L, double* R, const BlockGroup<M>& g, int a_lo,
+                          int a_hi, int b_lo, int b_hi, int rem) {
+  auto low_begin = [&](int d) { return d == 0 ? 0 : L.count_upto[d - 1]; };  // 0 <= d <= order+1
+  // pairs with deg(la) <= deg(lb): a drives
+  for (int d = a_lo; d <= a_hi; ++d) {
+    const int top = std::min(b_hi, rem - d), bottom = std::max(b_lo, d);
+    if (top < bottom) continue;
+    low_degree_block<M>(L, R, g.o, low_begin(d), low_begin(d + 1), g.i, low_begin(bottom),
+                        low_begin(top + 1));
+  }
+  // pairs with deg(la) > deg(lb): b drives
+  for (int d = b_lo; d <= b_hi; ++d) {
+    const int top = std::min(a_hi, rem - d), bottom = std::max(a_lo, d + 1);
+    if (top < bottom) continue;
+    low_degree_block<M>(L, R, g.i, low_begin(d), low_begin(d + 1), g.o, low_begin(bottom),
+                        low_begin(top + 1));
+  }
+}
+
+template <int M>
+inline void group_product(const Context& ctx, const Context::HiPair* pairs, const double* pa,
+                          const double* pb, double* R, int a_lo, int a_hi, int b_lo, int b_hi,
+                          int rem) {
+  BlockGroup<M> g;
+  for (int m = 0; m < M; ++m) {
+    g.o[m] = pa + ctx.block_base(pairs[m].a);
+    g.i[m] = pb + ctx.block_base(pairs[m].b);
+  }
+  block_product<M>(ctx.lo(), R, g, a_lo, a_hi, b_lo, b_hi, rem);
 }
 
 void multiply_kernel(const Context& ctx, const double* pa, int amin, int amax, const double* pb,
                      int bmin, int bmax, double* r, int o) {
-  const Context::Half& L = ctx.lo();
   const Context::Half& H = ctx.hi();
   if (amin + bmin > o) return;
-  // first rank of low-half degree d, 0 <= d <= order + 1
-  auto low_begin = [&](int d) { return d == 0 ? 0 : L.count_upto[d - 1]; };
-  for (int ha = 0; ha < H.count; ++ha) {
-    const int dha = H.degree[ha];
-    if (dha > amax || dha > o) break;
-    const double* a_block = pa + ctx.block_base(ha);
-    const int* hi_sum = H.add.data() + H.add_offset[ha];
-    const int nhb = H.count_upto[std::min(o - dha, bmax)];
-    for (int hb = 0; hb < nhb; ++hb) {
-      const int dhb = H.degree[hb];
-      const int rem = o - dha - dhb;
+  for (int h = 0; h < H.count; ++h) {
+    const int dh = H.degree[h];
+    if (dh > o || dh > amax + bmax) break;  // high-half monomials are sorted by degree
+    double* R = r + ctx.block_base(h);
+    const std::span<const Context::HiPair> pairs = ctx.hi_pairs(h);
+    const std::size_t n = pairs.size();
+    for (std::size_t p = 0; p < n;) {
+      const int dha = H.degree[pairs[p].a];
+      std::size_t q = p + 1;
+      while (q < n && H.degree[pairs[q].a] == dha) ++q;
+      const int dhb = dh - dha;
+      const int rem = o - dh;
       const int a_lo = std::max(0, amin - dha), a_hi = std::min(rem, amax - dha);
       const int b_lo = std::max(0, bmin - dhb), b_hi = std::min(rem, bmax - dhb);
-      if (a_lo > a_hi || b_lo > b_hi || a_lo + b_lo > rem) continue;
-      const double* b_block = pb + ctx.block_base(hb);
-      double* r_block = r + ctx.block_base(hi_sum[hb]);
-      // pairs with deg(la) <= deg(lb): a drives
-      for (int d = a_lo; d <= a_hi; ++d) {
-        const int lb_top = std::min(b_hi, rem - d), lb_bottom = std::max(b_lo, d);
-        if (lb_top < lb_bottom) continue;
-        low_degree_block(L, r_block, a_block, low_begin(d), low_begin(d + 1), b_block,
-                         low_begin(lb_bottom), low_begin(lb_top + 1));
+      if (a_lo <= a_hi && b_lo <= b_hi && a_lo + b_lo <= rem) {
+        // the pairs of this degree in groups of 4, then 2, then 1
+        std::size_t s = p;
+        for (; s + 4 <= q; s += 4)
+          group_product<4>(ctx, &pairs[s], pa, pb, R, a_lo, a_hi, b_lo, b_hi, rem);
+        for (; s + 2 <= q; s += 2)
+          group_product<2>(ctx, &pairs[s], pa, pb, R, a_lo, a_hi, b_lo, b_hi, rem);
+        if (s < q) group_product<1>(ctx, &pairs[s], pa, pb, R, a_lo, a_hi, b_lo, b_hi, rem);
       }
-      // pairs with deg(la) > deg(lb): b drives
-      for (int d = b_lo; d <= b_hi; ++d) {
-        const int la_top = std::min(a_hi, rem - d), la_bottom = std::max(a_lo, d + 1);
-        if (la_top < la_bottom) continue;
-        low_degree_block(L, r_block, b_block, low_begin(d), low_begin(d + 1), a_block,
-                         low_begin(la_bottom), low_begin(la_top + 1));
-      }
+      p = q;
     }
   }
 }
@@ -170,13 +246,17 @@ void multiply_kernel_pairs(const Context& ctx, const double* pa, int amin, int a
 
 // a * b with every term of degree > max_degree dropped (max_degree <= order); both operands belong
 // to one context. The terms it keeps are summed in the same order as in the full product, so they are
-// bit-identical to it. a_drives: which operand drives the outer loops (the order of summation).
-DA multiply_truncated(const DA& a, const DA& b, int max_degree, bool a_drives) {
+// bit-identical to it. a_drives: which operand is passed first to the kernel (the order of summation).
+DA multiply_truncated(const DA& a, const DA& b, int max_degree, bool a_drives,
+                      detail::ProductKernel kernel = detail::ProductKernel::automatic) {
   const ContextPtr& ctx = a.context();
   DA r = DA::zeros(ctx);
   const DA& outer = a_drives ? a : b;
   const DA& inner = a_drives ? b : a;
-  (ctx->has_pair_table() ? multiply_kernel_pairs : multiply_kernel)(
+  const bool pairs = kernel == detail::ProductKernel::automatic
+                         ? ctx->has_pair_table()
+                         : kernel == detail::ProductKernel::pair_table;
+  (pairs ? multiply_kernel_pairs : multiply_kernel)(
       *ctx, outer.coefficients().data(), outer.min_degree(), outer.max_degree(),
       inner.coefficients().data(), inner.min_degree(), inner.max_degree(),
       r.mutable_coefficients().data(), max_degree);
@@ -456,6 +536,16 @@ DA operator*(const DA& a, const DA& b) {
   // The operand of lower degree drives the outer loops: a linear factor then costs one pass over
   // the other operand instead of many short inner loops.
   return multiply_truncated(a, b, a.order(), a.max_deg_ <= b.max_deg_);
+}
+
+DA detail::multiply_with_kernel(const DA& a, const DA& b, int max_degree, ProductKernel kernel) {
+  if (!a.context() || !b.context() || a.context() != b.context())
+    throw Error("multiply_with_kernel: both operands must belong to one algebra");
+  if (max_degree < 0 || max_degree > a.order())
+    throw Error("multiply_with_kernel: max_degree outside [0, order]");
+  if (kernel == ProductKernel::pair_table && !a.context()->has_pair_table())
+    throw Error("multiply_with_kernel: this algebra has no pair table");
+  return multiply_truncated(a, b, max_degree, a.max_degree() <= b.max_degree(), kernel);
 }
 
 void add_multiple(DA& y, double s, const DA& x) {

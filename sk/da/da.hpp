@@ -101,6 +101,15 @@ class DA {
   friend DA operator*(const DA& a, const DA& b);
 };
 
+namespace detail {
+// The two product kernels of da.cpp. a * b picks one by the algebra (the full pair table when the
+// Context has one, else the two-half kernel); tests call both on the same operands.
+enum class ProductKernel { automatic, two_half, pair_table };
+// a * b truncated at max_degree (<= order) through the chosen kernel; pair_table needs
+// Context::has_pair_table(). Both operands must belong to one context.
+DA multiply_with_kernel(const DA& a, const DA& b, int max_degree, ProductKernel kernel);
+}  // namespace detail
+
 DA operator+(const DA& a);
 DA operator-(DA a);
 DA operator+(DA a, const DA& b);
