@@ -71,6 +71,8 @@ void parse_force_model(StrictTable t, const std::string& base, sim::ForceModelCo
   } else if (t.has("space_weather")) {
     t.fail("space_weather", "only for atmosphere = \"nrlmsise00\"");
   }
+  // [leodrift, issue #16] Solid-Earth tides (IERS 2010 step 1, degrees 2 and 3, Sun and Moon).
+  f.tides = t.choice("tides", "none", {"none", "solid_earth"});
   // Below 60 s the grid is pointless (the exact chain is then cheaper) and a year needs > 5e5 nodes.
   f.earth_rotation_node_spacing = t.bounded("earth_rotation_node_spacing_s", 21600.0, 0.0, 86400.0);
   if (f.earth_rotation_node_spacing != 0.0 && f.earth_rotation_node_spacing < 60.0)

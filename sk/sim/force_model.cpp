@@ -4,6 +4,7 @@
 
 #include "sk/core/error.hpp"
 #include "sk/dynamics/ephemeris_cache.hpp"
+#include "sk/dynamics/solid_earth_tides.hpp"  // [leodrift, issue #16]
 #include "sk/env/atmosphere.hpp"
 #include "sk/env/ephemeris.hpp"
 #include "sk/env/gravity.hpp"
@@ -13,7 +14,9 @@ namespace sk::sim {
 
 namespace {
 
-bool needs_ephemeris(const ForceModelConfig& f) { return f.sun || f.moon || f.srp || f.atmosphere != "none"; }
+bool needs_ephemeris(const ForceModelConfig& f) {
+  return f.sun || f.moon || f.srp || f.atmosphere != "none" || f.tides != "none";  // [leodrift] tides
+}
 
 std::unique_ptr<SunMoonEphemeris> open_ephemeris(const std::string& name) {
   if (name == "meeus") return make_meeus_ephemeris();
@@ -140,6 +143,15 @@ Dynamics make_dynamics(const ForceModelEnvironment& env, const SpacecraftParamet
     };
   }
   add_forces(d, forces);
+  // [leodrift, issue #16] Solid-Earth tides on the field's GM and reference radius.
+  if (f.tides == "solid_earth") {
+    SolidEarthTideSettings tides;
+    tides.gm_earth = env.gravity_gm;
+    if (env.gravity_field) tides.radius = env.gravity_field->radius();
+    d.add(std::make_shared<const SolidEarthTides>(tides));
+  } else if (f.tides != "none") {
+    throw InternalError("make_dynamics: unknown tides model '" + f.tides + "'");
+  }
   validate(d);
   return d;
 }

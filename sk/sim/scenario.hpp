@@ -50,6 +50,8 @@ struct ForceModelConfig {
   // [msis, issue #16] The CSSI space-weather file (resolved path) that drives NRLMSISE-00.
   std::string space_weather;
   double earth_rotation_node_spacing = 21600.0;  // s, see sk/dynamics/earth_rotation.hpp
+  // [leodrift, issue #16] "none" or "solid_earth" (IERS 2010 step 1, sk/dynamics/solid_earth_tides.hpp).
+  std::string tides = "none";
 };
 
 struct SpacecraftParameters {
