@@ -36,6 +36,7 @@ enum class StreamPurpose : std::uint32_t {
   execution_errors = 2,     // thrust magnitude and pointing errors of each firing
   srp_error = 3,            // the truth model's SRP scale factor
   monte_carlo = 4,          // Monte Carlo collision probability samples
+  cmaes = 5,                // [leodrift, issue #16] CMA-ES sampling (sk/optim/cmaes.hpp)
   test = 1000,              // reserved for tests and examples
 };
 
