@@ -42,7 +42,8 @@ include(cmake/StationkeepHelpers.cmake)
 # Modules, in dependency order (see DESIGN.md §2). A folder without a CMakeLists.txt is skipped.
 # [campaign, issue #19] campaign: the io/app-level campaign runner (sk/campaign, on io and sim).
 # cam: low-thrust collision avoidance, Dani 2022 (issue #15).
-set(SK_MODULE_ORDER core da optim orbit env dynamics propagate maneuver geo collocation leo conjunction cam sim io campaign)
+# [leodrift, issue #16] tuning: offline CMA-ES tuning of the AOC margins (runs the closed loop: above sim).
+set(SK_MODULE_ORDER core da optim orbit env dynamics propagate maneuver geo collocation leo conjunction cam sim tuning io campaign)
 foreach(m IN LISTS SK_MODULE_ORDER)
   if(EXISTS "${PROJECT_SOURCE_DIR}/sk/${m}/CMakeLists.txt")
     add_subdirectory(sk/${m})

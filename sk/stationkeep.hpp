@@ -193,3 +193,8 @@
 #include "sk/campaign/summarize.hpp"
 #include "sk/campaign/wire.hpp"
 #include "sk/campaign/mpi.hpp"
+
+// [leodrift, issue #16] solid-Earth tides, CMA-ES and the AOC margin tuning
+#include "sk/dynamics/solid_earth_tides.hpp"
+#include "sk/optim/cmaes.hpp"
+#include "sk/tuning/aoc_tuning.hpp"
