@@ -9,7 +9,7 @@
 //    integrated along the run and fitted like the numerical curve: the slopes agree within 1 % (what the orbit average leaves
 //    out: the J2 coupling of the tidal perturbation and the Earth's rotation under the orbit);
 //  - the secular model (6.16) is the year average of 6.15 (tests/unit/leo/test_drift_long_period.cpp);
-//    over these 12 days it is printed, not asserted: the numerical slope is 6.6 % above it, the
+//    over these 12 days it is printed, not asserted: D1's numerical slope is 7.2 % above it, the
 //    Sun's long-period terms (h = 1, 2 of the Kaula expansion, annual and semi-annual on an SSO)
 //    that the year average removes. (This test first asserted 5 %, on the wrong belief that those
 //    terms are small at the equinox; the thesis finds its simulated −2.18e-7 mdeg/s 1.74 % from its
