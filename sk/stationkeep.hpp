@@ -126,6 +126,11 @@
 #include "sk/leo/eckstein_hechler.hpp"
 #include "sk/leo/node_measurements.hpp"
 #include "sk/leo/reference_orbit.hpp"
+// leoslots (issue #16 items 4-6) — begin
+#include "sk/leo/glare.hpp"
+#include "sk/leo/mixed_slots.hpp"
+#include "sk/leo/slots.hpp"
+// leoslots — end
 
 // cam: low-thrust collision-avoidance manoeuvres (Dani 2022)
 #include "sk/cam/bvp_collocation.hpp"  // [fop]
@@ -185,6 +190,9 @@
 #include "sk/io/tle.hpp"
 #include "sk/io/toml_guard.hpp"
 #include "sk/io/xml.hpp"
+// leoslots (issue #16) — begin
+#include "sk/io/slot_file.hpp"
+// leoslots — end
 
 // campaign (issue #19)
 #include "sk/campaign/campaign.hpp"
