@@ -127,6 +127,7 @@
 #include "sk/leo/node_measurements.hpp"
 #include "sk/leo/reference_orbit.hpp"
 // leoslots (issue #16 items 4-6) — begin
+#include "sk/leo/aoc_electric.hpp"
 #include "sk/leo/glare.hpp"
 #include "sk/leo/mixed_slots.hpp"
 #include "sk/leo/slots.hpp"

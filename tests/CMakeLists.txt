@@ -96,6 +96,18 @@ set_tests_properties(cli.run.leo-b1 PROPERTIES LABELS validation FIXTURES_REQUIR
 set_tests_properties(cli.run.leo-b1.summary PROPERTIES LABELS validation FIXTURES_REQUIRED cli-run-leo-b1
                      PASS_REGULAR_EXPRESSION "\"in_track_s1_pct\"")  # written for the aoc planner only
 # leo2 (issue #16) — end
+# leoslots (issue #16 item 4) — begin: mission D1 with electric AOC burns (examples/leo-d1-electric.toml):
+# the out-of-plane burns fill one arc of φT/π ≈ 1517 s (sin φ/φ = 0.9) at 20 mN and 300 kg, 0.101 m/s.
+set(leo_d1e_dir ${CMAKE_BINARY_DIR}/cli-run-leo-d1-electric)
+add_test(NAME cli.run.leo-d1-electric.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${leo_d1e_dir})
+add_test(NAME cli.run.leo-d1-electric COMMAND stationkeep run ${PROJECT_SOURCE_DIR}/examples/leo-d1-electric.toml -q -o ${leo_d1e_dir})
+add_test(NAME cli.run.leo-d1-electric.burns COMMAND ${CMAKE_COMMAND} -E cat ${leo_d1e_dir}/maneuvers.csv)
+set_tests_properties(cli.run.leo-d1-electric.clean PROPERTIES LABELS validation FIXTURES_SETUP cli-run-leo-d1e-clean)
+set_tests_properties(cli.run.leo-d1-electric PROPERTIES LABELS validation FIXTURES_REQUIRED cli-run-leo-d1e-clean
+                     FIXTURES_SETUP cli-run-leo-d1e PASS_REGULAR_EXPRESSION "results written")
+set_tests_properties(cli.run.leo-d1-electric.burns PROPERTIES LABELS validation FIXTURES_REQUIRED cli-run-leo-d1e
+                     PASS_REGULAR_EXPRESSION "N,NS,[^,]+,151[0-9]\\.[0-9]+,0\\.10[0-9]+,0\\.02,")
+# leoslots — end
 add_test(NAME cli.run.bad_scenario COMMAND stationkeep run
          ${SK_SHARED_DATA_DIR}/ccsds/cdm/CDMExample1.txt -q -o ${CMAKE_BINARY_DIR}/cli-run-bad)
 set_tests_properties(cli.run.bad_scenario PROPERTIES LABELS unit

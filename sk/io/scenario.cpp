@@ -307,6 +307,13 @@ leo::AocSettings parse_aoc(StrictTable t) {
   a.propulsion.dv_min = t.bounded("dv_min_mps", 0.0, 0.0, 100.0);
   a.propulsion.dv_max = t.bounded("dv_max_mps", 1e3, 0.0, 1e3, true);
   if (!(a.propulsion.dv_max > a.propulsion.dv_min)) t.fail("dv_max_mps", "must be above dv_min_mps");
+  // leoslots (issue #16 item 4) — begin: electric propulsion (Cavallari 2019 §2.3): the arc
+  // efficiency ρ̂ = sin φ/φ of the one thrust arc per orbit (the thesis gives no value); the thrust
+  // and Isp are the [thrusters] ones.
+  a.electric = t.choice("propulsion", "chemical", {"chemical", "electric"}) == "electric";
+  if (!a.electric && t.has("arc_efficiency")) t.fail("arc_efficiency", "only with propulsion = \"electric\"");
+  if (a.electric) a.propulsion.efficiency = t.required_bounded("arc_efficiency", 0.0, 1.0, true, true);
+  // leoslots — end
   t.finish();
   return a;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sk/core/error.hpp"
+#include "sk/leo/aoc_electric.hpp"
 
 namespace sk::leo {
 
@@ -143,6 +144,25 @@ bool apply_limits(AocManeuver& b, const AocPropulsion& prop) {
   return true;
 }
 
+// Electric propulsion: the electric ΔV of an impulsive law burn (out-of-plane ΔV/ρ̂), capped at what
+// one slot takes, the modelled effect scaled down with the cap. `cap_fraction` ≤ 1 further scales
+// the burn (its share of a spread).
+void to_electric(AocManeuver& b, const AocPropulsion& prop, double share = 1.0) {
+  if (!prop.electric()) return;
+  const bool normal = b.type == AocManeuverType::out_of_plane;
+  const double dv_imp = magnitude(b);
+  if (dv_imp == 0.0) return;
+  const double dv_elec = normal ? dv_imp / prop.efficiency : dv_imp;
+  const double cap = normal ? prop.slot_dv_n : prop.slot_dv_t;
+  const double executed = std::min(dv_elec * share, cap);
+  const double effect = executed / dv_elec;  // fraction of the impulsive effect achieved
+  const double f = executed / dv_imp;         // electric ΔV per impulsive ΔV
+  b.dv_t *= f;
+  b.dv_n *= f;
+  b.delta_a *= effect;
+  b.delta_i *= effect;
+}
+
 }  // namespace
 
 AocActivation aoc_activation(const DeviationModel& model, std::span<const AocManeuver> previous_plan,
@@ -169,6 +189,7 @@ AocActivation aoc_activation(const DeviationModel& model, std::span<const AocMan
     std::optional<AocManeuver> u = law_burn(b.type, b.t, model, out.plan, ref, z, margins);
     if (!u) continue;
     u->status = AocManeuverStatus::semi_frozen;
+    to_electric(*u, propulsion);
     if (b.t < t_frozen + nodal_period && !apply_limits(*u, propulsion)) continue;  // freezes next time
     out.plan.push_back(*u);
   }
@@ -191,9 +212,25 @@ AocActivation aoc_activation(const DeviationModel& model, std::span<const AocMan
   // Limit already inside the semi-frozen horizon: the first acceptable instant after it (the
   // thesis's fallback, "the first acceptable slot after the limit date").
   if (t_b < t_semi) t_b += std::ceil((t_semi - t_b) / nodal_period - 1e-9) * nodal_period;
-  if (t_b >= t_semi + nodal_period) return out;  // not yet: recomputed next time
+  // Not yet: recomputed next time (electric: spread back to the acceptance orbit below).
+  if (t_b >= t_semi + nodal_period && !propulsion.electric()) return out;
   std::optional<AocManeuver> b = law_burn(out.limit->type, t_b, model, out.plan, ref, z, margins);
   if (!b || magnitude(*b) == 0.0) return out;
+  if (propulsion.electric()) {
+    // ΔV_best at the latest slot, spread from there back to the acceptance orbit; keep that
+    // orbit's share (0 when the later slots take it all: recomputed at the next activations).
+    const bool normal = b->type == AocManeuverType::out_of_plane;
+    const double dv_best = normal ? magnitude(*b) / propulsion.efficiency : magnitude(*b);
+    const double cap = normal ? propulsion.slot_dv_n : propulsion.slot_dv_t;
+    std::vector<double> slots;
+    for (double t = t_b; t >= t_semi - 1e-6; t -= nodal_period) slots.push_back(cap < propulsion.dv_min ? 0.0 : cap);
+    const std::vector<double> share = spread_over_slots(dv_best, slots);
+    const double first = share.empty() ? 0.0 : share.back();  // the earliest slot, in the acceptance orbit
+    if (!(first > 0.0)) return out;
+    const double t_first = t_b - static_cast<double>(slots.size() - 1) * nodal_period;
+    b->t = t_first;  // the same latitude one or more orbits earlier
+    to_electric(*b, propulsion, first / dv_best);
+  }
   b->status = AocManeuverStatus::semi_frozen;
   out.plan.push_back(*b);
   std::sort(out.plan.begin(), out.plan.end(), [](const AocManeuver& a, const AocManeuver& c) { return a.t < c.t; });

@@ -48,6 +48,14 @@ struct AocHorizons {
 struct AocPropulsion {
   double dv_min = 0.0;                                      // m/s; smaller burns are dropped
   double dv_max = std::numeric_limits<double>::infinity();  // m/s; larger ones are clipped
+  // leoslots (issue #16 item 4) — electric propulsion (Cavallari 2019 §2.3, aoc_electric.hpp): the
+  // arc efficiency ρ̂ (an out-of-plane burn of impulsive ΔV costs ΔV/ρ̂; sma burns are not scaled)
+  // and the ΔV one slot (one arc per orbit) can take along T and N (F·arc/m0, ≤ dv_max; the
+  // planner sets them at each activation from the thrust and the mass). Defaults: impulsive.
+  double efficiency = 1.0;
+  double slot_dv_t = std::numeric_limits<double>::infinity();
+  double slot_dv_n = std::numeric_limits<double>::infinity();
+  bool electric() const { return efficiency < 1.0 || slot_dv_t < dv_max || slot_dv_n < dv_max; }
 };
 
 // The deviation model at t0 (the activation node): ΔΩ, Δα with rates and curvatures.
@@ -86,6 +94,12 @@ struct AocActivation {
   bool accepted_new = false;      // a new manoeuvre entered the plan
 };
 // One activation at model.t0 (an ascending node of the reference, node spacing = nodal period).
+// With electric propulsion (propulsion.electric()), the new manoeuvre's electric ΔV is spread over
+// the slots from the latest one before the limit date back to the orbit after the semi-frozen
+// horizon (Cavallari 2019 §2.3: ranked latest first, the "maximise ΔV" criterion and the
+// reverse-chronological out-of-plane search); only the share of that first orbit is kept, the
+// rest is recomputed at the next activations. A burn's dv_t, dv_n are then the electric ΔV and its
+// delta_a, delta_i the effect modelled.
 AocActivation aoc_activation(const DeviationModel& model, std::span<const AocManeuver> previous_plan,
                              const CircularElements& reference_mean, const ZonalHarmonics& zonals,
                              const AocMargins& margins, const AocHorizons& horizons, const AocPropulsion& propulsion,

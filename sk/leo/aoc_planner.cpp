@@ -9,6 +9,7 @@
 #include "sk/core/error.hpp"
 #include "sk/core/frames.hpp"
 #include "sk/env/ephemeris.hpp"
+#include "sk/leo/aoc_electric.hpp"
 #include "sk/leo/drift_models.hpp"
 #include "sk/maneuver/burn.hpp"
 
@@ -67,6 +68,10 @@ AocPlanner::AocPlanner(const AocSettings& settings, const ZonalHarmonics& zonals
     (void)layout_.index_of(r);  // throws InputError naming the missing role
   if (settings_.trend_window < 3) throw InputError("AOC: trend_window must be at least 3 nodes");
   if (settings_.horizons.frozen_orbits < 1) throw InputError("AOC: the frozen horizon must be at least one orbit");
+  if (settings_.electric && !(settings_.propulsion.efficiency > 0.0 && settings_.propulsion.efficiency < 1.0))
+    throw InputError("AOC: electric propulsion needs an arc efficiency in (0, 1)");
+  if (!settings_.electric && settings_.propulsion.efficiency != 1.0)
+    throw InputError("AOC: the arc efficiency is only for electric propulsion");
 }
 
 Epoch AocPlanner::next_planning_epoch(const Epoch& after) const {
@@ -89,7 +94,11 @@ maneuver::ManeuverPlan AocPlanner::plan(const maneuver::PlanningContext& ctx) {
   out.diagnostics["cross_track_m"] = history_.back().cross_track;
   // Burns handed to the loop stay in the plan (frozen) until their time has passed; the activation
   // drops those before t. Windows [t + g, t_next + g) do not overlap: none is handed over twice.
-  const double guard = std::min(600.0, 0.25 * T);
+  // leoslots: an electric burn lasts up to its arc, φT/π, centred: the guard covers half of it.
+  const double guard = settings_.electric
+                           ? std::max(std::min(600.0, 0.25 * T),
+                                      0.5 * arc_half_width(settings_.propulsion.efficiency) * T / constants::pi + 60.0)
+                           : std::min(600.0, 0.25 * T);
   if (static_cast<int>(history_.size()) >= settings_.trend_window) {
     // Trends of the natural motion: the executed burns' modelled effects (the laws' sensitivities,
     // eq. 2.13 for e) are taken out of the past nodes, fitted, and put back at t.
@@ -99,7 +108,9 @@ maneuver::ManeuverPlan AocPlanner::plan(const maneuver::PlanningContext& ctx) {
     // The eccentricity kick of each executed burn, 2ΔV_T/V (cos α_b, sin α_b), once per activation.
     std::vector<std::pair<double, double>> kick(executed_.size());
     for (std::size_t k = 0; k < executed_.size(); ++k) {
-      const double ab = reference_.mean_at(executed_[k].t).alpha, f = 2.0 * executed_[k].dv_t / v;
+      // An electric arc moves e by ρ̂ times the impulse's (aoc_electric.hpp).
+      const double ab = reference_.mean_at(executed_[k].t).alpha,
+                   f = 2.0 * settings_.propulsion.efficiency * executed_[k].dv_t / v;
       kick[k] = {f * std::cos(ab), f * std::sin(ab)};
     }
     auto burn_effect = [&](double at, NodeDeviation& d, double sign) {
@@ -137,8 +148,19 @@ maneuver::ManeuverPlan AocPlanner::plan(const maneuver::PlanningContext& ctx) {
       }
     const DeviationModel model = deviation_model(trends, ref_mean, z);
     models_.push_back(model);
-    const AocActivation act =
-        aoc_activation(model, plan_, ref_mean, z, margins_, settings_.horizons, settings_.propulsion, T);
+    AocPropulsion propulsion = settings_.propulsion;
+    if (settings_.electric) {
+      // One arc per orbit of half-width φ (sin φ/φ = ρ̂): 2φ/n = φT/π long, at the mass of the day.
+      const double arc = arc_half_width(propulsion.efficiency) * T / constants::pi;
+      const auto thrust = [&](maneuver::ThrusterRole r) { return layout_.thrusters[static_cast<std::size_t>(layout_.index_of(r))].thrust; };
+      propulsion.slot_dv_t = achievable_dv(arc, ctx.mass, std::min(thrust(maneuver::ThrusterRole::east), thrust(maneuver::ThrusterRole::west)),
+                                           propulsion.dv_min, propulsion.dv_max);
+      propulsion.slot_dv_n = achievable_dv(arc, ctx.mass, std::min(thrust(maneuver::ThrusterRole::north), thrust(maneuver::ThrusterRole::south)),
+                                           propulsion.dv_min, propulsion.dv_max);
+      out.diagnostics["slot_dv_t_mps"] = propulsion.slot_dv_t;
+      out.diagnostics["slot_dv_n_mps"] = propulsion.slot_dv_n;
+    }
+    const AocActivation act = aoc_activation(model, plan_, ref_mean, z, margins_, settings_.horizons, propulsion, T);
     plan_ = act.plan;
     if (act.limit) out.diagnostics["limit_date_s"] = act.limit->t - t;
   }

@@ -4,7 +4,7 @@
 // fits the trends over the past nodes, runs one activation (aoc_horizon.hpp) and returns the burns
 // of the plan centred in [node + g, next node + g), g = min(600 s, T/4) (a burn at a node starts
 // before it), as impulses on the ±T and ±N thrusters of the reference layout turned into centred
-// finite burns. A burn handed over stays in the prediction until its time has passed; the natural
+// finite burns (chemical, or electric with the arc efficiency ρ̂ and per-orbit ΔV of aoc_electric.hpp). A burn handed over stays in the prediction until its time has passed; the natural
 // trends are fitted to the past nodes with the executed burns' modelled effects taken out. Impulsive (chemical) burns; no slot files
 // (every instant allowed), no mixed manoeuvres.
 // It plans nothing until it holds trend_window nodes (the on-board AOC always has its stored past).
@@ -49,6 +49,12 @@ struct AocSettings {
   enum class InclinationDrift { fitted, sun_secular };
   InclinationDrift inclination_drift = InclinationDrift::sun_secular;
   bool mass_depletion = false;
+  // leoslots (issue #16 item 4): electric propulsion (Cavallari 2019 §2.3, aoc_electric.hpp). At
+  // each activation the planner sets propulsion.slot_dv_t/n = F·(2φ/n)/m0 (≤ dv_max; 0 below dv_min),
+  // φ the half-width of the arc with sin φ/φ = propulsion.efficiency (< 1), F the E/W and N/S
+  // thrust of the layout, m0 the mass on the planning day; the burns are centred finite burns of
+  // m0 ΔV_elec/F (the thrusters' own thrust and Isp).
+  bool electric = false;
   // Scoring thresholds of the run's metrics (Cavallari 2019 Table 2.4: S1 < S2 in-track, S
   // cross-track; no metre values given): 0 = the in-track box, 1.5 × it, the cross-track box.
   double score_s1 = 0.0, score_s2 = 0.0, score_s = 0.0;

@@ -90,4 +90,42 @@ TEST(HostileAocScenario, BadValuesNameTheirKeyAndLine) {
                  "", "REF");
 }
 
+// leoslots (issue #16 item 4) — begin: the electric-propulsion keys, exact messages.
+std::string message_of(const std::string& text) {
+  try {
+    (void)io::parse_scenario(text, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(HostileAocScenario, ElectricPropulsionKeys) {
+  const std::string base = "trend_window = 128";
+  const auto with = [&](const std::string& extra) { return edited(base, base + "\n" + extra); };
+  const int line = line_of(leo_b1(), base) + 1;
+  const std::string at = "bad.toml:" + std::to_string(line) + ": key 'strategy.aoc.";
+  {
+    const sim::Scenario s = io::parse_scenario(with("propulsion = \"electric\"\narc_efficiency = 0.9"), "e.toml");
+    const auto* a = std::get_if<leo::AocSettings>(&s.satellites[0].planner);
+    ASSERT_NE(a, nullptr);
+    EXPECT_TRUE(a->electric);
+    EXPECT_DOUBLE_EQ(a->propulsion.efficiency, 0.9);
+  }
+  const std::string next = "bad.toml:" + std::to_string(line + 1) + ": key 'strategy.aoc.";
+  EXPECT_EQ(message_of(with("propulsion = \"ion\"")),
+            at + "propulsion': unknown value \"ion\" (expected one of \"chemical\", \"electric\")");
+  EXPECT_EQ(message_of(with("arc_efficiency = 0.9")), at + "arc_efficiency': only with propulsion = \"electric\"");
+  // A missing key is reported at its table's header.
+  EXPECT_EQ(message_of(with("propulsion = \"electric\"")), "bad.toml:" + std::to_string(line_of(leo_b1(), "[strategy.aoc]")) +
+                                                             ": key 'strategy.aoc.arc_efficiency': required key is missing");
+  const std::string e = "propulsion = \"electric\"\narc_efficiency = ";
+  EXPECT_EQ(message_of(with(e + "1.0")), next + "arc_efficiency': value 1 outside (0, 1)");
+  EXPECT_EQ(message_of(with(e + "0.0")), next + "arc_efficiency': value 0 outside (0, 1)");
+  EXPECT_EQ(message_of(with(e + "nan")), next + "arc_efficiency': must be a finite number");
+  EXPECT_EQ(message_of(with(e + "1e300")), next + "arc_efficiency': value 1e+300 outside (0, 1)");
+  EXPECT_EQ(message_of(with(e + "\"high\"")), next + "arc_efficiency': must be a number");
+}
+// leoslots — end
+
 }  // namespace
