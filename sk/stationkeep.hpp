@@ -129,6 +129,7 @@
 // leoslots (issue #16 items 4-6) — begin
 #include "sk/leo/aoc_electric.hpp"
 #include "sk/leo/glare.hpp"
+#include "sk/leo/mixed_maneuvers.hpp"
 #include "sk/leo/mixed_slots.hpp"
 #include "sk/leo/slots.hpp"
 // leoslots — end
