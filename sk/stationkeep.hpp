@@ -116,6 +116,7 @@
 #include "sk/collocation/relative_geometry.hpp"
 #include "sk/collocation/relative_windows.hpp"
 #include "sk/collocation/sensor_cones.hpp"
+#include "sk/collocation/window_shapes.hpp"  // fleet, issue #14 item 4
 
 // leo
 #include "sk/leo/aoc_horizon.hpp"

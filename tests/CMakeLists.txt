@@ -125,6 +125,13 @@ add_test(NAME cli.collocation.design COMMAND stationkeep collocation design
          ${PROJECT_SOURCE_DIR}/examples/collocation-option-1.toml)
 set_tests_properties(cli.collocation.design PROPERTIES LABELS validation
                      PASS_REGULAR_EXPRESSION "C3-earth F1 [^ ]+ΔL open end[^\n]*met.*all [0-9]+ constraints met")
+# fleet (issue #14 item 4): Option 2 (annular sectors, examples/collocation-option-2.toml): both cones
+# open towards +ΔL and are met by the upper bound 0.175 mrad; the slot budget (3.75) with Table 3.3's
+# 0.5 mrad relative ΔL window misses by 0.021 mrad (as Option 1's, erratum E12), so the exit code is 4.
+add_test(NAME cli.collocation.design_option_2 COMMAND stationkeep collocation design
+         ${PROJECT_SOURCE_DIR}/examples/collocation-option-2.toml)
+set_tests_properties(cli.collocation.design_option_2 PROPERTIES LABELS validation
+                     PASS_REGULAR_EXPRESSION "C1 longitude[^\n]*-0\\.021[0-9] +mrad NOT MET.*C2 L[^ ]+F1 [^\n]*met.*C3-earth F1 \\+[^ ]+ open end[^\n]*met.*C4-star F1 \\+[^ ]+ open end[^\n]*met.*1 of 5 constraints not met")
 # stationkeep cam design (issue #15; added by cam): LEO event 1 of data.dat as a CDM, Dani 2022
 # §3.3: Chan Pc 0.13835 before, the 1e-6 limit after (at the recomputed TCA); and every option
 # refused with a message naming it.

@@ -10,13 +10,24 @@
 //   C3/C4  every follower's ΔL window inside the open ends of each leader sensor's cone over the
 //       follower's windows with |φ_a| ≤ φ_a,max (Problem 3.4);
 // each with its margin. `stationkeep collocation design FILE` prints them.
+//
+// Windows beyond circles (fleet, issue #14 item 4): a follower's e or i window may be an annular
+// sector about the leader (a rational rectangle, §3.5, Table 3.3 Option 2), checked as its
+// convexified set (window_shapes.hpp): C1 takes the smallest circle enclosing the sector, C2 and
+// C3/C4 search its boundary and an interior grid. With sectors the fleet must be a leader and one
+// follower (de Bruijn 2017 §3.7: follower–follower sector windows "can only be approached
+// numerically"). Sensors may sit on followers too: the other satellites' windows are then taken
+// relative to that follower (negated for the leader; centre differences and summed radii between
+// followers), and so is the ΔL window.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sk/collocation/relative_geometry.hpp"
 #include "sk/collocation/sensor_cones.hpp"
+#include "sk/collocation/window_shapes.hpp"
 
 namespace sk::collocation {
 
@@ -28,15 +39,17 @@ struct IndependentContributors {
   double mean_longitude = 0.0;  // rad, full ΔL range
 };
 
+struct NamedCone {
+  std::string name;
+  SensorCone cone;
+};
+
 struct FollowerDesign {
   std::string name;
   CircularWindow e, i;           // relative to the leader (follower − leader)
   double dl_lower = 0.0, dl_upper = 0.0;  // relative ΔL window, rad
-};
-
-struct NamedCone {
-  std::string name;
-  SensorCone cone;
+  std::optional<AnnularSector> e_sector, i_sector;  // when set, in place of the circle
+  std::vector<NamedCone> sensors;                   // sensors this follower carries
 };
 
 struct CollocationDesign {
@@ -59,7 +72,8 @@ struct DesignCheck {
   bool met() const { return margin > 0.0; }
 };
 
-// Throws InputError for a design that makes no sense (negative radii, empty names, ...).
+// Throws InputError for a design that makes no sense (negative radii, empty names, sectors with more
+// than one follower, ...).
 std::vector<DesignCheck> check_design(const CollocationDesign& design);
 
 // The radius of the smallest circle enclosing the discs (centre c_k, radius r_k).

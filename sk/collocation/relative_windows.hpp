@@ -21,6 +21,7 @@
 
 #include "sk/core/epoch.hpp"
 #include "sk/core/types.hpp"
+#include "sk/collocation/window_shapes.hpp"
 #include "sk/geo/convex_planner.hpp"
 
 namespace sk::collocation {
@@ -33,7 +34,13 @@ struct FollowerWindows {
   double e_radius = 0.0;                                 // r_e (5.3)
   Eigen::Vector2d i_nominal = Eigen::Vector2d::Zero();   // Δi^nom, rad
   double i_radius = 0.0;                                 // r_i (5.4), rad
-  double dl_lower = 0.0, dl_upper = 0.0;                 // relative ΔL band (5.5)–(5.8), rad; equal = none
+  double dl_lower = 0.0, dl_upper = 0.0;                 // relative ΔL band (5.5)–(5.8), rad; equal = none;
+                                                         // dl_lower = −∞: an upper bound only (Table 5.6)
+  // Rational-rectangle windows (de Bruijn 2017 §3.5, Table 5.6): Δe and Δi in convexified annular
+  // sectors about the origin, (5.9)/(5.10), instead of (or besides) the circles; the final node keeps
+  // the sector with its tolerances scaled by final_sector_scale (Table 5.6: 0.5), 0 = none.
+  std::optional<AnnularSector> e_sector, i_sector;
+  double final_sector_scale = 0.0;
   // The final node's tighter windows (Table 5.3: half the path radii), 0 = none.
   double final_e_radius = 0.0, final_i_radius = 0.0;
   double final_dl_lower = 0.0, final_dl_upper = 0.0;
@@ -47,6 +54,7 @@ struct FollowerWindows {
 
   bool has_dl() const { return dl_upper > dl_lower; }
   bool has_final_dl() const { return final_dl_upper > final_dl_lower; }
+  bool has_sectors() const { return e_sector.has_value() || i_sector.has_value(); }
 };
 
 // The follower's windows about a leader whose osculating synchronous elements (relative to the
@@ -66,7 +74,9 @@ class RelativeWindowTerm final : public geo::ConvexTerm {
 };
 
 // How far relative elements are from the windows, normalised (≤ 1 inside): ‖Δe − Δe^nom‖/r_e,
-// ‖Δi − Δi^nom‖/r_i and |ΔL − mid|/half of the band; 0 for a window that is not set.
+// ‖Δi − Δi^nom‖/r_i and |ΔL − mid|/half of the band (an upper bound only: max(ΔL, 0)/upper); for a
+// sector the larger of its radial and phase excursions (sector_excursion, the true annular sector);
+// 0 for a window that is not set.
 struct WindowExcursion {
   double e = 0.0, i = 0.0, dl = 0.0;
 };

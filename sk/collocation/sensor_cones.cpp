@@ -144,13 +144,25 @@ ConeOpenEnds cone_open_ends_over_windows(const CircularWindow& e_window, const C
     throw InputError("cone_open_ends_over_windows: boundary_grid must lie in [4, 1e5]");
   // Every pair of points of the two circles (and their centres): the rational elements (3.58)–(3.59)
   // of each pair, its open ends in φ_L scaled back to ΔL = δe φ_L.
-  ConeOpenEnds ends{infinity, -infinity};
   std::vector<Vec2d> e_points{e_window.centre}, i_points{i_window.centre};
   for (int k = 0; k < boundary_grid; ++k) {
     const double t = 2.0 * pi * k / boundary_grid;
     e_points.push_back(e_window.centre + e_window.radius * Vec2d(std::cos(t), std::sin(t)));
     i_points.push_back(i_window.centre + i_window.radius * Vec2d(std::cos(t), std::sin(t)));
   }
+  return cone_open_ends_over_points(e_points, i_points, phi_a_max, cone, anomaly_grid);
+}
+
+ConeOpenEnds cone_open_ends_over_points(const std::vector<Vec2d>& e_points, const std::vector<Vec2d>& i_points,
+                                        double phi_a_max, const SensorCone& cone, int anomaly_grid) {
+  if (!(phi_a_max >= 0.0) || !std::isfinite(phi_a_max))
+    throw InputError("cone_open_ends_over_points: phi_a_max must be finite and non-negative");
+  if (e_points.empty() || i_points.empty()) throw InputError("cone_open_ends_over_points: no points");
+  for (const auto* set : {&e_points, &i_points})
+    for (const Vec2d& p : *set)
+      if (!p.allFinite() || !(p.norm() > 0.0))
+        throw InputError("cone_open_ends_over_points: points must be finite and leave out the origin (Assumption 3.11)");
+  ConeOpenEnds ends{infinity, -infinity};
   for (const Vec2d& de : e_points) {
     for (const Vec2d& di : i_points) {
       const double delta_e = de.norm();

@@ -10,6 +10,8 @@
 // into the cone (Problems 3.5/3.6).
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "sk/collocation/relative_geometry.hpp"
@@ -50,5 +52,11 @@ ConeOpenEnds cone_open_ends(double phi_a_min, double phi_a_max, double phi_i, do
 ConeOpenEnds cone_open_ends_over_windows(const CircularWindow& e_window, const CircularWindow& i_window,
                                          double phi_a_max, const SensorCone& cone, int boundary_grid = 72,
                                          int anomaly_grid = 720);
+
+// Problem 3.4 over any windows given as points (their boundaries, and interior points if wanted):
+// the open ends in ΔL over every pair (Δe, Δi) of the two point sets and |φ_a| ≤ phi_a_max. No
+// point may be the origin (Assumption 3.11). (fleet, issue #14 item 4: the sectors of §3.5.)
+ConeOpenEnds cone_open_ends_over_points(const std::vector<Vec2d>& e_points, const std::vector<Vec2d>& i_points,
+                                        double phi_a_max, const SensorCone& cone, int anomaly_grid = 720);
 
 }  // namespace sk::collocation

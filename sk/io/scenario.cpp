@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -259,8 +260,44 @@ collocation::FollowerWindows parse_follow(StrictTable t, const geo::ConvexSettin
   w.final_e_radius = t.bounded("final_e_radius", 0.0, 0.0, 1e-2);
   w.final_i_radius = t.bounded("final_i_radius_rad", 0.0, 0.0, 1e-2);
   band("final_dl_tolerance_rad", "final_dl_window_rad", w.final_dl_lower, w.final_dl_upper);
+  // fleet (issue #14 item 4) — begin: rational-rectangle windows (de Bruijn 2017 §3.5, Table 5.6):
+  // Δe and Δi in annular sectors about the leader, [smallest, largest] magnitude and [lowest,
+  // highest] phase; the final node's sector with its tolerances scaled; a relative ΔL upper bound
+  // alone (Table 5.6: [−∞, 0.175] mrad).
+  auto sector = [&](const char* radii_key, const char* phase_key) -> std::optional<collocation::AnnularSector> {
+    if (!t.has(radii_key) && !t.has(phase_key)) return std::nullopt;
+    if (!t.has(radii_key)) t.fail(phase_key, std::string("needs ") + radii_key + " as well");
+    if (!t.has(phase_key)) t.fail(radii_key, std::string("needs ") + phase_key + " as well");
+    const Eigen::Vector2d r = t.vector2(radii_key, Eigen::Vector2d::Zero());
+    if (!(r.x() > 0.0) || !(r.y() > r.x()) || r.y() > 1e-2)
+      t.fail(radii_key, "needs [smallest, largest] with 0 < smallest < largest <= 1e-2");
+    const Eigen::Vector2d p = t.vector2(phase_key, Eigen::Vector2d::Zero());
+    if (std::abs(p.x()) > 360.0 || std::abs(p.y()) > 360.0 || !(p.y() > p.x()) || !(p.y() - p.x() < 180.0))
+      t.fail(phase_key, "needs [lowest, highest] in degrees within ±360°, lowest < highest, less than 180° apart");
+    const collocation::AnnularSector out{r.x(), r.y(), 0.5 * (p.x() + p.y()) * deg, 0.5 * (p.y() - p.x()) * deg};
+    if (out.radius_min / std::cos(out.phase_half_width) > out.radius_max)
+      t.fail(radii_key, "the chord replacing the inner arc leaves the outer arc: widen the radii or narrow the phases");
+    return out;
+  };
+  if (t.has("e_sector") && (t.has("e_radius") || t.has("e_offset"))) t.fail("e_sector", "give e_sector or e_offset/e_radius, not both");
+  if (t.has("i_sector_rad") && (t.has("i_radius_rad") || t.has("i_offset_rad")))
+    t.fail("i_sector_rad", "give i_sector_rad or i_offset_rad/i_radius_rad, not both");
+  w.e_sector = sector("e_sector", "e_sector_phase_deg");
+  w.i_sector = sector("i_sector_rad", "i_sector_phase_deg");
+  w.final_sector_scale = t.bounded("final_sector_scale", 0.0, 0.0, 1.0);
+  if (t.has("final_sector_scale") && !w.has_sectors()) t.fail("final_sector_scale", "needs e_sector or i_sector_rad");
+  auto upper_only = [&](const char* key, const char* half_key, const char* window_key, double& lower, double& upper) {
+    if (!t.has(key)) return;
+    if (t.has(half_key) || t.has(window_key))
+      t.fail(key, std::string("give ") + key + " or " + half_key + "/" + window_key + ", not both");
+    upper = t.bounded(key, 0.0, 0.0, 0.1, true);
+    lower = -std::numeric_limits<double>::infinity();
+  };
+  upper_only("dl_upper_rad", "dl_tolerance_rad", "dl_window_rad", w.dl_lower, w.dl_upper);
+  upper_only("final_dl_upper_rad", "final_dl_tolerance_rad", "final_dl_window_rad", w.final_dl_lower, w.final_dl_upper);
+  // fleet (issue #14 item 4) — end
   if (!(w.e_radius > 0.0 || w.i_radius > 0.0 || w.has_dl() || w.final_e_radius > 0.0 || w.final_i_radius > 0.0 ||
-        w.has_final_dl()))
+        w.has_final_dl() || w.has_sectors()))
     t.fail("leader", "no relative window is set (e_radius, i_radius_rad, dl_tolerance_rad, ...)");
   w.window_weight = convex.window_weight;
   w.final_window_weight = convex.target_weight;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "../geo/slot_centre_environment.hpp"
@@ -161,3 +162,80 @@ TEST(RelativeWindows, ExcursionIsTheNormalisedDistanceFromEachWindow) {
 }
 
 }  // namespace
+
+// Rational-rectangle windows (de Bruijn 2017 (5.9)/(5.10), Table 5.6): a follower whose relative i
+// starts on the centre line of Option 2's i sector but 5.5e-5 short of its chord must cross the chord:
+// the cheapest impulsive plan moves i straight to it, n a · 5.5e-5 (eq. 4.1), within the ZOH factor
+// (the chord is a straight row, no polygon loss); every enforced node is in the convexified sector.
+TEST(RelativeWindows, AFollowerOutsideItsSectorCrossesTheChordAtTheImpulsiveCost) {
+  const sk::collocation::SectorWindows sectors = sk::collocation::sectors_for_rational_rectangle(
+      0.9, -154.7 * M_PI / 180, -126.1 * M_PI / 180, 3.5e-4, 5e-5, 40.0 * M_PI / 180);
+  const sk::collocation::AnnularSector& sector = sectors.i;
+  sk::collocation::FollowerWindows w;
+  w.leader = "L";
+  w.i_sector = sector;
+  w.final_sector_scale = 0.5;
+  auto p = two_day_problem();
+  w.window_weight = p.window_weight;
+  Vec6d leader;
+  leader << 0.0, 1.0e-4, 0.0, 2.0e-4, -1.0e-4, 0.0;
+  const double short_by = 5.5e-5;
+  const Eigen::Vector2d u(std::cos(sector.phase_centre), std::sin(sector.phase_centre));
+  p.initial_elements = leader;
+  p.initial_elements.segment<2>(3) += (sector.radius_min - short_by) * u;
+  // The final node's half-size sector starts at r_c − Δr/2 = r_min + 2.5e-5: 2.5e-5 further in.
+  const double final_short_by = short_by + 0.25 * (sector.radius_max - sector.radius_min);
+  p.extra_terms.push_back(std::make_shared<sk::collocation::RelativeWindowTerm>(w, [=](const Epoch&) { return leader; }));
+  sk::geo::ConvexPlanner planner;
+  const auto s = planner.solve(p, unperturbed());
+  ASSERT_EQ(s.status, sk::optim::LpStatus::optimal);
+  EXPECT_TRUE(s.slacks.empty());
+  const double v = n_geo * a_geo, arc = n_geo * 1080.0;
+  const double zoh = 1.0 / (2.0 * std::sin(0.5 * arc) / arc * std::cos(0.5 * arc));
+  EXPECT_GE(s.delta_v, v * final_short_by * (1.0 - 1e-9));
+  EXPECT_LE(s.delta_v, v * final_short_by * zoh * (1.0 + 1e-6));
+  for (int k = 10; k <= p.steps; k += 10) {
+    const Vec6d x = s.predicted_elements[static_cast<std::size_t>(k)] - leader;
+    const Eigen::Vector2d di = x.segment<2>(3);
+    EXPECT_GE(di.dot(u), sector.radius_min * (1.0 - 1e-6)) << k;
+    EXPECT_TRUE(sk::collocation::in_convexified_sector(sk::collocation::scaled_sector(sector, k == p.steps ? 0.5 : 1.0),
+                                                       di + 1e-12 * u)) << k;
+  }
+}
+
+TEST(RelativeWindows, AnUpperMeanLongitudeBoundAloneAndSectorsAreChecked) {
+  auto leader = [](const Epoch&) { return Vec6d::Zero().eval(); };
+  sk::collocation::FollowerWindows w;
+  w.leader = "L";
+  w.dl_lower = -std::numeric_limits<double>::infinity();
+  w.dl_upper = 1.75e-4;
+  EXPECT_NO_THROW(sk::collocation::RelativeWindowTerm(w, leader));
+  Vec6d x = Vec6d::Zero();
+  x(5) = 3.5e-4;
+  EXPECT_NEAR(sk::collocation::relative_window_excursion(w, x).dl, 2.0, 1e-12);
+  x(5) = -1e-3;  // far below: no lower bound
+  EXPECT_EQ(sk::collocation::relative_window_excursion(w, x).dl, 0.0);
+  w.dl_upper = -1e-5;
+  try {
+    sk::collocation::RelativeWindowTerm term(w, leader);
+    FAIL() << "accepted";
+  } catch (const sk::InputError& e) {
+    EXPECT_STREQ(e.what(), "relative windows: an upper ΔL bound alone must be positive");
+  }
+  w.dl_upper = 1.75e-4;
+  w.e_sector = sk::collocation::AnnularSector{4e-4, 3e-4, 0.0, 0.1};
+  try {
+    sk::collocation::RelativeWindowTerm term(w, leader);
+    FAIL() << "accepted";
+  } catch (const sk::InputError& e) {
+    EXPECT_STREQ(e.what(), "relative windows: e sector: an annular sector needs 0 < smallest radius < largest radius");
+  }
+  w.e_sector = sk::collocation::AnnularSector{3e-4, 4e-4, 0.0, 0.1};
+  w.final_sector_scale = 1.5;
+  EXPECT_THROW(sk::collocation::RelativeWindowTerm(w, leader), sk::InputError);
+  // The excursion from a sector is the larger of its radial and phase excursions.
+  w.final_sector_scale = 0.5;
+  x = Vec6d::Zero();
+  x(1) = 4.5e-4;  // radius 4.5e-4: (4.5 − 3.5)/0.5 = 2 radial half-widths out, phase on centre
+  EXPECT_NEAR(sk::collocation::relative_window_excursion(w, x).e, 2.0, 1e-9);
+}
