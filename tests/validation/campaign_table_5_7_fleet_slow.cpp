@@ -1,0 +1,62 @@
+// de Bruijn 2017 Table 5.7 (§5.4.1) through the campaign machinery (issue #19): the campaign file
+// examples/campaigns/table-5-7-fleet-rational.toml (50 runs of a year, a leader and one follower
+// with rectangular rational windows realised as convexified annular sectors, 3.5-day cycles), read
+// and expanded as `stationkeep campaign` does; here its first 3 runs shortened to 28 days (8 cycles)
+// to stay within the suite's budget (≈ 3 × 2 s CPU). The full campaign was run once by hand; its
+// statistics against the thesis's are in docs/models.md ("Rational windows: Table 5.7").
+//
+// What is compared, with what tolerance and why:
+// - C2–C4 hold in every run (the thesis: "all 50 runs satisfied C2–C4"): the truth's radial–normal
+//   minimum ≥ 5 km, and the follower never inside the leader's Earth (9°) or star (26°) cone. No
+//   tolerance: these are the constraints.
+// - The independent check of the fleet geometry: the minimum from the osculating relative elements
+//   (Blumer's linear model, eqs. 2.41–2.43) within 1 % of the truth's (the element model's
+//   first-order error at 10 km separations is below 0.2 %, tests/unit/collocation).
+// - The leader's firings: 4 per 3.5-day cycle (the thesis's own expectation under Table 5.7:
+//   "about 416 = 4 × 104"), ±10 % (our SSB/SSREF firing counts are within 10 % of the thesis's).
+// The thesis's ΔV, minimum distance (7.97 km) and cone angles (13.47°, 45.03°) are statistics over
+// 50 years; they are compared in docs/models.md with the full campaign, not with 28 days here.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "sk/campaign/campaign.hpp"
+#include "sk/core/constants.hpp"
+#include "sk/sim/closed_loop.hpp"
+
+namespace {
+
+using namespace sk;
+
+TEST(CampaignTable5_7, ThreeShortRunsKeepTheConstraintsTheRationalWindowsDesignFor) {
+  const campaign::Campaign c = campaign::read_campaign(std::string(SK_SOURCE_DIR) + "/examples/campaigns/table-5-7-fleet-rational.toml");
+  ASSERT_EQ(c.cases(), 50u);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const campaign::CampaignCase cc = c.expand(k);
+    sim::Scenario s = campaign::case_scenario(c, cc);
+    s.duration = 28.0 * 86400.0;
+    sim::RunOptions options;
+    options.run = cc.run;
+    const sim::RunResults r = sim::run(s, options);
+    ASSERT_EQ(r.pairs.size(), 1u);
+    const sim::PairResults& pair = r.pairs[0];
+    EXPECT_GE(pair.min_radial_normal_distance, 5e3) << "run " << k;
+    EXPECT_NEAR(pair.min_radial_normal_distance_elements, pair.min_radial_normal_distance, 0.01 * pair.min_radial_normal_distance);
+    const sim::SatelliteResults& leader = r.satellite("L");
+    ASSERT_EQ(leader.sensors.size(), 2u);
+    for (const sim::SensorMetrics& sensor : leader.sensors) {
+      EXPECT_GT(sensor.min_off_boresight, sensor.half_angle) << sensor.name << " run " << k;
+      EXPECT_EQ(sensor.time_inside, 0.0) << sensor.name;
+    }
+    EXPECT_NEAR(leader.metrics.firings_total, 4 * 8, 0.1 * 4 * 8) << "run " << k;
+    for (const auto& sat : r.satellites) EXPECT_EQ(sat.metrics.time_outside_box, 0.0) << sat.name;
+    std::printf("run %llu: L %.3f m/s %d firings, F1 %.3f m/s %d firings, rn min %.3f km, C3 %.2f deg, C4 %.2f deg\n",
+                static_cast<unsigned long long>(k), leader.metrics.dv_total, leader.metrics.firings_total,
+                r.satellite("F1").metrics.dv_total, r.satellite("F1").metrics.firings_total,
+                pair.min_radial_normal_distance / 1e3, leader.sensors[0].min_off_boresight / constants::deg,
+                leader.sensors[1].min_off_boresight / constants::deg);
+  }
+}
+
+}  // namespace
