@@ -117,6 +117,7 @@
 #include "sk/collocation/relative_windows.hpp"
 #include "sk/collocation/sensor_cones.hpp"
 #include "sk/collocation/window_shapes.hpp"  // fleet, issue #14 item 4
+#include "sk/collocation/rational_maps.hpp"  // fleet, issue #14 item 3
 
 // leo
 #include "sk/leo/aoc_horizon.hpp"

@@ -132,6 +132,37 @@ add_test(NAME cli.collocation.design_option_2 COMMAND stationkeep collocation de
          ${PROJECT_SOURCE_DIR}/examples/collocation-option-2.toml)
 set_tests_properties(cli.collocation.design_option_2 PROPERTIES LABELS validation
                      PASS_REGULAR_EXPRESSION "C1 longitude[^\n]*-0\\.021[0-9] +mrad NOT MET.*C2 L[^ ]+F1 [^\n]*met.*C3-earth F1 \\+[^ ]+ open end[^\n]*met.*C4-star F1 \\+[^ ]+ open end[^\n]*met.*1 of 5 constraints not met")
+# fleet (issue #14 item 3): `stationkeep collocation map` writes the rational-plane maps of de Bruijn
+# 2017 Figs. 3.3/3.4 and 3.11-3.14 as CSV (values checked against closed forms in
+# tests/unit/collocation/test_rational_maps.cpp); every bad option refused with its message.
+add_test(NAME cli.collocation.map_distance COMMAND stationkeep collocation map distance --phi-i 0.5:1.5:0.5
+         --delta-omega-deg -90:90:45 -o ${CMAKE_BINARY_DIR}/cli-collocation-map.csv)
+set_tests_properties(cli.collocation.map_distance PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "distance map: 15 cells written to ")
+add_test(NAME cli.collocation.map_earth COMMAND stationkeep collocation map earth --phi-i 0.9:1.0:0.1
+         --delta-omega-deg -150:-130:10 --phi-a 0.1 -o ${CMAKE_BINARY_DIR}/cli-collocation-map-earth.csv)
+set_tests_properties(cli.collocation.map_earth PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "earth map: 6 cells written to ")
+foreach(bad IN ITEMS "axis|--phi-i;1:0.5:0.1|option --phi-i '1:0.5:0.1': expected FIRST:LAST:STEP with 0 <= FIRST < LAST <= 100, STEP > 0, at most 2001 values"
+                     "axisnan|--phi-i;nan:1:0.1|option --phi-i 'nan:1:0.1': expected FIRST:LAST:STEP with 0 <= FIRST < LAST <= 100, STEP > 0, at most 2001 values"
+                     "axishuge|--delta-omega-deg;-180:180:1e-9|option --delta-omega-deg '-180:180:1e-9': expected FIRST:LAST:STEP with -360 <= FIRST < LAST <= 360, STEP > 0, at most 2001 values"
+                     "axisgarbage|--delta-omega-deg;abc|option --delta-omega-deg 'abc': expected FIRST:LAST:STEP with -360 <= FIRST < LAST <= 360, STEP > 0, at most 2001 values"
+                     "phia|--phi-a;nan|option --phi-a 'nan': expected a number in \\[0, 2\\]"
+                     "phiarange|--phi-a;3|option --phi-a '3': expected a number in \\[0, 2\\]")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 name)
+  list(GET parts 1 opt)
+  list(GET parts 2 val)
+  list(GET parts 3 msg)
+  add_test(NAME cli.collocation.map_bad_${name} COMMAND stationkeep collocation map distance ${opt} ${val}
+           -o ${CMAKE_BINARY_DIR}/cli-collocation-map-bad.csv)
+  set_tests_properties(cli.collocation.map_bad_${name} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "input error: ${msg}")
+endforeach()
+add_test(NAME cli.collocation.map_bad_output COMMAND stationkeep collocation map distance -o /nonexistent-dir/x.csv)
+set_tests_properties(cli.collocation.map_bad_output PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "input error: option --output '/nonexistent-dir/x.csv': cannot be written")
+add_test(NAME cli.collocation.map_bad_kind COMMAND stationkeep collocation map sun -o ${CMAKE_BINARY_DIR}/cli-collocation-map-bad.csv)
+set_tests_properties(cli.collocation.map_bad_kind PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "kind: sun not in \\{distance,earth,star\\}")
 # stationkeep cam design (issue #15; added by cam): LEO event 1 of data.dat as a CDM, Dani 2022
 # §3.3: Chan Pc 0.13835 before, the 1e-6 limit after (at the recomputed TCA); and every option
 # refused with a message naming it.
