@@ -111,6 +111,8 @@
 #include "sk/geo/da_targets.hpp"
 // fuel-optimal arcs, Carcano 2022 ch. 4 (issue #13 items 5, 6, 8; dafop)
 #include "sk/geo/da_fuel_optimal.hpp"
+#include "sk/geo/da_fop_burns.hpp"
+#include "sk/geo/da_fop_map.hpp"
 
 // collocation: relative geometry, sensor cones, design check and a follower's relative windows
 // (de Bruijn 2017 §2.5, §3.3-§3.6, Problem 5.1)

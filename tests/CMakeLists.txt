@@ -75,6 +75,11 @@ string(REPLACE "method = \"shooting\"" "method = \"da\"\norder = 2" da_text "${d
 file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-29d.toml "${da_text}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/geo-da-60E.toml)
 sk_cli_run(geo-da-60E-29d ${CMAKE_BINARY_DIR}/geo-da-60E-29d.toml "" "validation")
+# dafop (issue #13 item 5) — begin: the same 29 days with the fuel-optimal bang-bang arcs (method = "fop").
+string(REPLACE "method = \"da\"\norder = 2" "method = \"fop\"" da_fop_text "${da_text}")
+file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "${da_fop_text}")
+sk_cli_run(geo-da-60E-fop-29d ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "" "validation")
+# dafop — end
 # The two-satellite fleet: both satellites and their closest approach (pairs.csv, summary "fleet").
 set(fleet_dir ${CMAKE_BINARY_DIR}/cli-run-fleet-2)
 add_test(NAME cli.run.fleet-2.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fleet_dir})

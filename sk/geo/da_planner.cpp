@@ -7,6 +7,7 @@
 #include "sk/core/error.hpp"
 #include "sk/dynamics/thrust.hpp"
 #include "sk/geo/da_eop_map.hpp"
+#include "sk/geo/da_fop_burns.hpp"  // dafop (issue #13 item 5)
 
 namespace sk::geo {
 
@@ -69,7 +70,7 @@ maneuver::ManeuverPlan DaStationKeepingPlanner::plan(const maneuver::PlanningCon
   es.g0 = settings_.g0;
   EopArc arc;
   maneuver::ManeuverPlan out;
-  if (settings_.method == DaArcMethod::shooting) {
+  if (settings_.method == DaArcMethod::shooting || settings_.method == DaArcMethod::fop /* dafop */) {
     arc = solve_eop_shooting(m, t0, settings_.arc_duration, x0, target.target, context.mass, Vec6d::Zero(), es);
     if (!arc.converged)
       out.warnings.push_back("DA planner: the shooting of the arc of " + context.epoch.to_iso(TimeScale::UTC, 0) +
@@ -109,7 +110,8 @@ maneuver::ManeuverPlan DaStationKeepingPlanner::plan(const maneuver::PlanningCon
   const double ve = thruster.isp * settings_.g0;
   double mass = context.mass, executed = 0.0, peak = 0.0;
   int capped = 0;
-  for (int k = 0; k < pieces; ++k) {
+  const bool fuel_optimal = settings_.method == DaArcMethod::fop;  // dafop: its burns are made below
+  for (int k = 0; k < pieces && !fuel_optimal; ++k) {
     const Vec3d mean = (control_gcrf(2 * k) + 4.0 * control_gcrf(2 * k + 1) + control_gcrf(2 * k + 2)) / 6.0;
     const double accel = mean.norm();
     if (!(accel > 0.0)) continue;
@@ -150,6 +152,30 @@ maneuver::ManeuverPlan DaStationKeepingPlanner::plan(const maneuver::PlanningCon
     executed += dv;
     if (settings_.mass_depletion) mass *= std::exp(-dv / ve);
   }
+  // dafop (issue #13 item 5) — begin: the fuel-optimal arc from the EOP's costates, flown as
+  // full-thrust pieces of its ON arcs (sk/geo/da_fop_burns.hpp).
+  if (fuel_optimal) {
+    FopSettings fs;
+    fs.thrust = thruster.thrust;
+    fs.specific_impulse = thruster.isp;
+    fs.g0 = settings_.g0;
+    const FopArc fop = solve_fop(m, t0, settings_.arc_duration, x0, target.target, context.mass, arc.costate0, fs);
+    if (!fop.converged)
+      out.warnings.push_back("DA planner: the fuel-optimal arc of " + context.epoch.to_iso(TimeScale::UTC, 0) +
+                             " UTC did not converge (residual " + std::to_string(fop.residual) +
+                             " model units); its last iterate is flown");
+    maneuver::ManeuverPlan fb = fop_burns(m, fop, context.mass, fs, thruster, 0, settings_.piece_duration);
+    for (const auto& b : fb.burns) executed += b.delta_v;
+    out.burns = std::move(fb.burns);
+    out.dropped = std::move(fb.dropped);
+    peak = out.burns.empty() ? 0.0 : thruster.thrust;
+    arc.delta_v = fop.delta_v;
+    arc.residual = fop.residual;
+    arc.evaluations = fop.evaluations;
+    arc.converged = fop.converged;
+    out.diagnostics["fop_switches"] = static_cast<double>(fop.switches.size());
+  }
+  // dafop — end
   if (capped > 0)
     out.warnings.push_back("DA planner: the arc of " + context.epoch.to_iso(TimeScale::UTC, 0) + " UTC asks " +
                            std::to_string(peak) + " N, above the thruster's " + std::to_string(thruster.thrust) +

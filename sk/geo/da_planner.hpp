@@ -29,7 +29,11 @@ namespace sk::geo {
 
 enum class DaArcMethod {
   shooting,  // single shooting of the EOP every cycle (Carcano 2022 §3.3.1)
-  da_map     // the order-k map about the reference, evaluated for the estimate (§3.3.2)
+  da_map,    // the order-k map about the reference, evaluated for the estimate (§3.3.2)
+  // dafop (issue #13 item 5) — begin: the fuel-optimal bang-bang arc with the thruster's thrust as
+  // T_max (Carcano 2022 ch. 4, sk/geo/da_fuel_optimal.hpp), from the EOP shooting's costates
+  fop
+  // dafop — end
 };
 
 // How the continuous thrust profile becomes burns: each piece at the mean thrust over it (a

@@ -317,9 +317,11 @@ leo::AocSettings parse_aoc(StrictTable t) {
 // 10 minutes, pieces of 30 minutes at the mean thrust.
 geo::DaSettings parse_da(StrictTable t) {
   geo::DaSettings d;
-  const std::string method = t.choice("method", "shooting", {"shooting", "da"});
-  d.method = method == "shooting" ? geo::DaArcMethod::shooting : geo::DaArcMethod::da_map;
-  if (d.method == geo::DaArcMethod::shooting && t.has("order")) t.fail("order", "the map order is only read with method = \"da\"");
+  const std::string method = t.choice("method", "shooting", {"shooting", "da", "fop"});  // dafop: "fop"
+  d.method = method == "shooting" ? geo::DaArcMethod::shooting
+             : method == "fop"    ? geo::DaArcMethod::fop  // dafop (issue #13 item 5)
+                                  : geo::DaArcMethod::da_map;
+  if (d.method != geo::DaArcMethod::da_map /* dafop: was == shooting */ && t.has("order")) t.fail("order", "the map order is only read with method = \"da\"");
   d.order = static_cast<int>(t.integer("order", 2, 1, 3));
   // At least an hour (the arc must move the satellite), at most 5 days (beyond, the shooting from a
   // ballistic guess no longer converges reliably).

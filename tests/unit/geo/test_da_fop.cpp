@@ -11,6 +11,7 @@
 #include "sk/core/constants.hpp"
 #include "sk/da/context.hpp"
 #include "sk/da/da.hpp"
+#include "sk/geo/da_fop_map.hpp"
 #include "sk/geo/da_fuel_optimal.hpp"
 #include "sk/geo/da_model.hpp"
 #include "sk/geo/da_shooting.hpp"
@@ -187,6 +188,59 @@ TEST_F(DaFopCycle, StepHalving) {
   std::printf("step halving: switches move by %.3e s, dv by %.3e m/s\n", dt, g.delta_v - f.delta_v);
   EXPECT_LT(dt, 0.01);                                       // s (Table 4.2 prints 1e-8 d ≈ 1 ms; we ask 10 ms)
   EXPECT_NEAR(g.delta_v / f.delta_v, 1.0, 1e-8);
+}
+
+// Item 6, the DA expansion of the bang-bang arc (Carcano 2022 §4.3): at δ = 0 the map gives back the
+// reference's costates and switching times; for a start off the reference, its costates and switches
+// approach those of a direct bang-bang shoot from that start as the order grows.
+TEST_F(DaFopCycle, MapOfTheBangBangArc) {
+  const SeedModel& m = *model_;
+  const FopArc& f = *fop_;
+  ASSERT_TRUE(f.converged);
+  // A start 300 m higher, 0.002° east and south, 5 mm/s outward.
+  Vec6d d;
+  d << 300.0 / m.length_unit(), 0.002 * constants::deg, -0.002 * constants::deg, 0.005 / m.velocity_unit(), 0.0, 0.0;
+  const Vec6d start = start_ + d;
+  const FopArc direct = solve_fop_bang_bang(m, tc_, 86400.0, start, target_, 3000.0, f.costate0, f.mass_costate0);
+  ASSERT_TRUE(direct.converged);
+  ASSERT_EQ(direct.switches.size(), f.switches.size());
+  double previous_costate = 1e300, previous_switch = 1e300, previous_miss = 1e300;
+  for (int order : {1, 2}) {
+    const FopMap map = build_fop_map(m, f, tc_, 86400.0, start_, 3000.0, order);
+    // δ = 0: the reference (to the difference of the DA segments' steps, cut at the switches, from the
+    // double grid's).
+    const FopMapSolution at0 = evaluate_fop_map(map, start_, target_);
+    const double c0 = (at0.costate0 - f.costate0).norm() / f.costate0.norm();
+    double s0 = 0.0;
+    for (std::size_t i = 0; i < f.switches.size(); ++i)
+      s0 = std::max(s0, std::abs(at0.switch_times[i] - f.switches[i].time) * m.time_unit());
+    EXPECT_LT(c0, 1e-8) << order;
+    EXPECT_LT(s0, 1e-3) << order;  // s
+    // Off the reference.
+    const FopMapSolution sol = evaluate_fop_map(map, start, target_);
+    const double ce = (sol.costate0 - direct.costate0).norm() / direct.costate0.norm();
+    double se = 0.0;
+    for (std::size_t i = 0; i < f.switches.size(); ++i)
+      se = std::max(se, std::abs(sol.switch_times[i] - direct.switches[i].time) * m.time_unit());
+    const FopArc flown = propagate_fop_bang_bang(m, tc_, 86400.0, start, sol.costate0, sol.mass_costate0, target_, 3000.0);
+    const Vec6d e = flown.final_state - target_;
+    const double miss = std::hypot(e[0], std::hypot(e[1], e[2])) * m.length_unit();  // ≈ position miss
+    std::printf("FOP map order %d: at 0 costate %.2e rel, switches %.2e s; off: costate %.2e rel, switches %.3f s, "
+                "flown position miss %.3f m (direct switches moved up to %.1f s)\n",
+                order, c0, s0, ce, se, miss,
+                [&] {
+                  double w = 0.0;
+                  for (std::size_t i = 0; i < f.switches.size(); ++i)
+                    w = std::max(w, std::abs(direct.switches[i].time - f.switches[i].time) * m.time_unit());
+                  return w;
+                }());
+    EXPECT_LT(ce, previous_costate);
+    EXPECT_LT(se, previous_switch);
+    EXPECT_LT(miss, previous_miss);  // the arc flown by the map's costates and the bang-bang law
+    previous_miss = miss;
+    previous_costate = ce;
+    previous_switch = se;
+  }
 }
 
 }  // namespace
