@@ -40,5 +40,6 @@ void register_report(CLI::App& app);  // apps/cmd_report.cpp (issue #18)
 void register_collocation(CLI::App& app);  // apps/cmd_collocation.cpp (issue #14)
 void register_campaign(CLI::App& app);  // apps/cmd_campaign.cpp (issue #19)
 void register_cam(CLI::App& app);     // apps/cmd_cam.cpp (issue #15; added by cam)
+void register_da(CLI::App& app);      // apps/cmd_da.cpp (issue #13; added by dalaw)
 
 }  // namespace sk::app

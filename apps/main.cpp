@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   sk::app::register_collocation(app);  // issue #14
   sk::app::register_campaign(app);  // [campaign] issue #19
   sk::app::register_cam(app);     // issue #15 (added by cam)
+  sk::app::register_da(app);      // issue #13 (added by dalaw)
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {  // a handler's exit code (e.g. exit_partial)

@@ -9,3 +9,9 @@ foreach(src IN LISTS bench_srcs)
   target_compile_definitions(bench_${name} PRIVATE SK_SHARED_DATA_DIR="${SK_SHARED_DATA_DIR}"
                                                     SK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# issue #13 (dalaw): bench_da_control compiles the generated C feedback law at run time.
+find_program(SK_C_COMPILER NAMES cc gcc clang)
+if(SK_C_COMPILER)
+  target_compile_definitions(bench_da_control PRIVATE SK_C_COMPILER="${SK_C_COMPILER}")
+endif()
+target_link_libraries(bench_da_control PRIVATE ${CMAKE_DL_LIBS})

@@ -103,6 +103,7 @@
 #include "sk/geo/slot_planning.hpp"
 #include "sk/geo/convex_station_keeping.hpp"
 // DA station keeping, Carcano 2022 (issue #13, da-control)
+#include "sk/geo/da_c_law.hpp"  // issue #13 (dalaw)
 #include "sk/geo/da_eop_map.hpp"
 #include "sk/geo/da_planner.hpp"
 #include "sk/geo/da_model.hpp"

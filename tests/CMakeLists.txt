@@ -262,3 +262,38 @@ add_test(NAME cli.propagate.tle_object_missing COMMAND stationkeep propagate ${P
          --tle ${PROJECT_SOURCE_DIR}/examples/tle-geo-2006.tle --tle-object 5 -o ${CMAKE_BINARY_DIR}/cli-propagate-tle-missing)
 set_tests_properties(cli.propagate.tle_object_missing PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "input error: .*tle-geo-2006.tle: no element set of object 5")
+
+# ---- issue #13 (dalaw): the generated C feedback law of the DA planner (Carcano 2022 §3.3.2) ----
+# unit_geo compiles the generated source with the machine's C compiler at test time (dlopen).
+find_program(SK_C_COMPILER NAMES cc gcc clang)
+if(SK_C_COMPILER)
+  target_compile_definitions(unit_geo PRIVATE SK_C_COMPILER="${SK_C_COMPILER}")
+endif()
+target_link_libraries(unit_geo PRIVATE ${CMAKE_DL_LIBS})
+set(da_law_c ${CMAKE_BINARY_DIR}/cli-da-law-order2.c)
+add_test(NAME cli.da.export-law COMMAND stationkeep da export-law ${PROJECT_SOURCE_DIR}/examples/geo-da-60E.toml
+         --order 2 -o ${da_law_c})
+set_tests_properties(cli.da.export-law PROPERTIES LABELS unit FIXTURES_SETUP cli-da-law
+                     PASS_REGULAR_EXPRESSION "order-2 feedback law \\([0-9]+ bytes of C99\\) written to")
+if(SK_C_COMPILER)
+  add_test(NAME cli.da.export-law.compiles
+           COMMAND ${SK_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic -Werror -c ${da_law_c} -o ${da_law_c}.o)
+  set_tests_properties(cli.da.export-law.compiles PROPERTIES LABELS unit FIXTURES_REQUIRED cli-da-law)
+endif()
+foreach(bad IN ITEMS "--order;9|option --order .9.: give a whole number from 1 to 6"
+                     "--day;-1|option --day .-1.: give a whole number from 0 to 100000"
+                     "--function;1x|function_name.*is not a C identifier")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 opt)
+  list(GET parts 1 val)
+  list(GET parts 2 msg)
+  string(MAKE_C_IDENTIFIER "${opt}${val}" id)
+  add_test(NAME cli.da.export-law.bad${id} COMMAND stationkeep da export-law ${PROJECT_SOURCE_DIR}/examples/geo-da-60E.toml
+           -o ${CMAKE_BINARY_DIR}/cli-da-law-bad.c ${opt} ${val})
+  set_tests_properties(cli.da.export-law.bad${id} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "${msg}")
+endforeach()
+add_test(NAME cli.da.export-law.not-da COMMAND stationkeep da export-law ${PROJECT_SOURCE_DIR}/examples/geo-convex-ref.toml
+         -o ${CMAKE_BINARY_DIR}/cli-da-law-bad.c)
+set_tests_properties(cli.da.export-law.not-da PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "strategy.planner.*export-law needs planner = \"da\"")
+# ---- end issue #13 (dalaw) ----
