@@ -4,12 +4,21 @@
 // inverted map (the per-cycle feedback law), plain and compiled (sk::da::CompiledMap). The seed's
 // Python took 24.1 s for a year of shooting (14 arcs) and 28.9 s for the year at order 2 (Table 3.4).
 #include <benchmark/benchmark.h>
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "sk/core/constants.hpp"
 #include "sk/da/map.hpp"
+#include "sk/geo/da_c_law.hpp"
 #include "sk/geo/da_eop_map.hpp"
 #include "sk/geo/da_planner.hpp"
 #include "sk/geo/da_shooting.hpp"
+#include "sk/geo/da_targets.hpp"
 
 namespace {
 
@@ -68,6 +77,40 @@ void EopMapEvaluationCompiled(benchmark::State& state) {
   }
 }
 
+// One evaluation of the generated C feedback law (sk/geo/da_c_law.hpp, `stationkeep da export-law`):
+// the source compiled by the machine's C compiler at -O2 (C99, as an operator would build it) and
+// loaded; the target of issue #13 is < 20 µs per evaluation.
+void EopMapEvaluationGeneratedC(benchmark::State& state) {
+#ifndef SK_C_COMPILER
+  state.SkipWithError("no C compiler found at configure time");
+  return;
+#else
+  const Case c;
+  const EopMap m = build_eop_map(c.model, c.t0, 86400.0, c.nominal, static_cast<int>(state.range(0)));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("sk_bench_da_law_" + std::to_string(::getpid()) + "_" + std::to_string(state.range(0)));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "law.c") << eop_map_c_source(m, c.model);
+  const std::string cmd = std::string(SK_C_COMPILER) + " -std=c99 -O2 -fPIC -shared " + (dir / "law.c").string() +
+                          " -o " + (dir / "law.so").string();
+  void* handle = std::system(cmd.c_str()) == 0 ? ::dlopen((dir / "law.so").c_str(), RTLD_NOW | RTLD_LOCAL) : nullptr;
+  if (!handle) {
+    state.SkipWithError("the generated law did not compile or load");
+    return;
+  }
+  using Law = void (*)(const double*, const double*, double*);
+  const auto law = reinterpret_cast<Law>(::dlsym(handle, "sk_da_costate_law"));
+  double l[6];
+  for (auto _ : state) {
+    law(c.start.data(), c.target.data(), l);
+    benchmark::DoNotOptimize(l);
+    benchmark::ClobberMemory();
+  }
+  ::dlclose(handle);
+  std::filesystem::remove_all(dir);
+#endif
+}
+
 // One planning day of the planner `da` with the settings of examples/geo-da-60E.toml (the planner's
 // model: truth GM, Sun and Moon to k = 3): the target design (drift bisection 10–32 d to 10 min, an
 // SLSQP run per length), the shooting of the arc from rest at the slot centre and the cut into 48
@@ -105,11 +148,79 @@ void SeedDerivativeByThirdBodyDegree(benchmark::State& state) {
   }
 }
 
+// Carcano 2022 Table 3.4: the year of arcs (the cost of the arcs, the targets given: the thesis's
+// 24.1 s shooting, 28.9 s order 2, 12.2 s DA + STM in Python). The targets are designed once (Alg.
+// 3.1 with a 1-day bisection resolution, to keep the setup short; the arcs' cost does not depend
+// on it); each iteration flies the 13 cycles from where the previous arc ended. Arg 0 = shooting,
+// 1 = order-2 map rebuilt per cycle, 2 = DA + STM with the autonomous order-4 map prebuilt
+// (AutonomousMapBuild times that map alone), 3 = order-1 map.
+struct YearCase {
+  SeedModel model = make_seed_model(SeedModelParameters{}, Epoch::from_calendar(2023, 1, 1));
+  SeedBox box;
+  std::vector<CycleTarget> cycles;
+  Vec6d nominal;
+  YearCase() {
+    TargetSettings s;
+    s.resolution = 86400.0;
+    cycles = design_cycles(model, box, 0.0, 365.0 * 86400.0 / model.time_unit(), 86400.0,
+                           analytic_target(model, box, 1.0), s);
+    nominal = nominal_slot_state(model, box.longitude, model.length_unit());
+  }
+};
+
+const YearCase& year_case() {
+  static const YearCase c;
+  return c;
+}
+
+void YearOfArcs(benchmark::State& state) {
+  const YearCase& c = year_case();
+  const SeedModel& m = c.model;
+  const int method = static_cast<int>(state.range(0));
+  const EopMap autonomous = build_autonomous_eop_map(m, 86400.0, c.nominal, 4);
+  const double year = 365.0 * 86400.0 / m.time_unit();
+  double dv = 0.0;
+  for (auto _ : state) {
+    dv = 0.0;
+    Vec6d x = c.cycles[0].target;
+    for (std::size_t k = 0; k + 1 < c.cycles.size(); ++k) {
+      const CycleTarget& cy = c.cycles[k];
+      const double tc = cy.start + cy.free_drift / m.time_unit();
+      if (tc + 86400.0 / m.time_unit() > year) break;
+      const Vec6d xc = seed_free_drift(m, cy.start, cy.free_drift / m.time_unit(), x, step_count(cy.free_drift, 3600.0));
+      const Vec6d& xt = c.cycles[k + 1].target;
+      EopArc a;
+      if (method == 0) {
+        a = solve_eop_shooting(m, tc, 86400.0, xc, xt, 3000.0);
+      } else {
+        const Vec6d l = method == 2 ? eop_costate_da_stm(m, autonomous, tc, xc, xt)
+                                    : eop_costate_from_map(build_eop_map(m, tc, 86400.0, c.nominal, method == 1 ? 2 : 1), xc, xt);
+        a = propagate_eop_arc(m, tc, 86400.0, xc, l, xt, 3000.0);
+      }
+      dv += a.delta_v;
+      x = a.final_state;
+    }
+    benchmark::DoNotOptimize(dv);
+  }
+  state.counters["delta_v_m_s"] = dv;
+}
+
+void AutonomousMapBuild(benchmark::State& state) {
+  const Case c;
+  for (auto _ : state) {
+    const EopMap m = build_autonomous_eop_map(c.model, 86400.0, c.nominal, static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(m.costate_law[0].coefficients().data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK(YearOfArcs)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(AutonomousMapBuild)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(EopShootingOneArc)->Unit(benchmark::kMillisecond);
 BENCHMARK(EopMapBuildAndInvert)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(EopMapEvaluation)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(DaPlannerOnePlanningDay)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(SeedDerivativeByThirdBodyDegree)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(EopMapEvaluationCompiled)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(EopMapEvaluationGeneratedC)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);

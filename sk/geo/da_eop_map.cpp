@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include <Eigen/LU>
+
 #include "sk/core/error.hpp"
 #include "sk/da/context.hpp"
 
@@ -39,6 +41,49 @@ Vec6d eop_costate_from_map(const EopMap& map, const Vec6d& start, const Vec6d& t
   p.tail<6>() = target - map.ballistic_final;
   const Eigen::VectorXd l = da::evaluate(map.costate_law, p);
   return l;
+}
+
+SeedModelParameters geopotential_only(SeedModelParameters p) {
+  p.sun = false;
+  p.moon = false;
+  p.srp = false;
+  return p;
+}
+
+EopMap build_autonomous_eop_map(const SeedModel& m, double duration, const Vec6d& nominal, int order,
+                                const EopSettings& settings) {
+  const SeedModel gg(geopotential_only(m.parameters()), m.anchor(), m.gcrf_to_fixed_at_anchor());
+  return build_eop_map(gg, 0.0, duration, nominal, order, settings);
+}
+
+Vec6d eop_costate_da_stm(const SeedModel& m, const EopMap& autonomous, double t0, const Vec6d& start,
+                         const Vec6d& target, const EopSettings& settings) {
+  const Vec6d& xn = autonomous.reference;
+  const Vec6d l_gg = eop_costate_from_map(autonomous, start, target);
+  // The full dynamics from [x_n; λ0^GG] with the STM (order 1 in the 12 initial states).
+  const auto ctx = da::make_context(1, 12);
+  Vec12<da::DA> z;
+  for (int i = 0; i < 6; ++i) z[i] = da::DA::variable(ctx, i, xn[i]);
+  for (int i = 0; i < 6; ++i) z[6 + i] = da::DA::variable(ctx, 6 + i, l_gg[i]);
+  const Vec12<da::DA> zf = seed_eop_arc(m, t0, autonomous.duration / m.time_unit(), z,
+                                        step_count(autonomous.duration, settings.arc_step));
+  Vec6d xf;
+  Eigen::Matrix<double, 6, 6> phi_xx, phi_xl;
+  for (int i = 0; i < 6; ++i) {
+    xf[i] = zf[i].cons();
+    for (int j = 0; j < 6; ++j) {
+      std::array<int, 12> e{};
+      e[static_cast<std::size_t>(j)] = 1;
+      phi_xx(i, j) = zf[i].coefficient(e);
+      e[static_cast<std::size_t>(j)] = 0;
+      e[static_cast<std::size_t>(6 + j)] = 1;
+      phi_xl(i, j) = zf[i].coefficient(e);
+    }
+  }
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(phi_xl);
+  if (!lu.isInvertible()) throw NumericalError("DA + STM: the costate block of the arc's STM is singular");
+  const Vec6d dl = lu.solve(target - xf - phi_xx * (start - xn));
+  return l_gg + dl;
 }
 
 }  // namespace sk::geo

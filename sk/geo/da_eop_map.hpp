@@ -30,4 +30,20 @@ EopMap build_eop_map(const SeedModel& m, double t0, double duration, const Vec6d
 // λ0 for the start x_C and the target x_T (model units): one evaluation of the map.
 Vec6d eop_costate_from_map(const EopMap& map, const Vec6d& start, const Vec6d& target);
 
+// ---- DA + STM (Carcano 2022 §3.3.3, Alg. 3.2/3.3, eqs. 3.16–3.21) ----
+// The autonomous map: the order-k (4 in the thesis) map of the arc in the geopotential-only model
+// (no Sun, Moon or SRP: the Earth-fixed dynamics do not depend on time), about [x_n; 0] with x_n
+// the slot's nominal geostationary state. It is built once and reused for every cycle.
+SeedModelParameters geopotential_only(SeedModelParameters p);
+EopMap build_autonomous_eop_map(const SeedModel& m, double duration, const Vec6d& nominal, int order = 4,
+                                const EopSettings& settings = {});
+
+// One cycle's costates by DA + STM: λ0^GG from the autonomous map for (x_C − x_n, x_T − x̄_f^GG);
+// then the full (time-dependent) model flown from [x_n; λ0^GG] over the arc from model time t0 with
+// its state transition matrix Φ (an order-1 DA propagation, equal to the variational equations for
+// the fixed-step integrator), and one linear correction δλ0 = Φ_xλ⁻¹[x_T − x_f^L − Φ_xx (x_C − x_n)]
+// (eq. 2.55): λ0 = λ0^GG + δλ0. Throws NumericalError when Φ_xλ is singular.
+Vec6d eop_costate_da_stm(const SeedModel& m, const EopMap& autonomous, double t0, const Vec6d& start,
+                         const Vec6d& target, const EopSettings& settings = {});
+
 }  // namespace sk::geo

@@ -24,7 +24,8 @@ double box_margin(const SeedModel& m, const Slot& slot, double t, const Vec6d& g
 }  // namespace
 
 void check_da_settings(const DaSettings& s) {
-  if (s.order < 1 || s.order > 3) throw InputError("", 0, "strategy.da.order", "must be 1, 2 or 3");
+  if (s.method == DaArcMethod::da_stm ? (s.order < 1 || s.order > 6) : (s.order < 1 || s.order > 3))
+    throw InputError("", 0, "strategy.da.order", s.method == DaArcMethod::da_stm ? "must be 1 to 6" : "must be 1, 2 or 3");
   if (!(s.arc_duration >= 3600.0)) throw InputError("", 0, "strategy.da.arc_hours", "must be at least 1 hour");
   if (!(s.piece_duration > 0.0) || std::abs(std::remainder(s.arc_duration, s.piece_duration)) > 1e-6)
     throw InputError("", 0, "strategy.da.piece_minutes", "must divide the thrust arc into whole pieces");
@@ -75,6 +76,15 @@ maneuver::ManeuverPlan DaStationKeepingPlanner::plan(const maneuver::PlanningCon
       out.warnings.push_back("DA planner: the shooting of the arc of " + context.epoch.to_iso(TimeScale::UTC, 0) +
                              " UTC did not converge (residual " + std::to_string(arc.residual) +
                              " model units); its last iterate is flown");
+  } else if (settings_.method == DaArcMethod::da_stm) {
+    // Carcano 2022 Alg. 3.2/3.3: the autonomous map about the slot's nominal state, built once (the
+    // geopotential-only dynamics are the same in every anchoring), then one STM correction in this
+    // cycle's full model.
+    const Vec6d nominal = nominal_slot_state(m, slot_.longitude, m.length_unit());
+    if (!autonomous_map_) autonomous_map_ = build_autonomous_eop_map(m, settings_.arc_duration, nominal, settings_.order, es);
+    const Vec6d l0 = eop_costate_da_stm(m, *autonomous_map_, t0, x0, target.target, es);
+    arc = propagate_eop_arc(m, t0, settings_.arc_duration, x0, l0, target.target, context.mass, es);
+    arc.converged = std::isfinite(arc.residual);
   } else {
     // The reference: where the previous target drifts to in the model (the arc start the planner
     // expected); the first arc has none and is expanded about the estimate itself.

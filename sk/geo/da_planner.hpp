@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 
+#include "sk/geo/da_eop_map.hpp"
 #include "sk/geo/da_model.hpp"
 #include "sk/geo/da_shooting.hpp"
 #include "sk/geo/da_targets.hpp"
@@ -29,7 +30,8 @@ namespace sk::geo {
 
 enum class DaArcMethod {
   shooting,  // single shooting of the EOP every cycle (Carcano 2022 §3.3.1)
-  da_map     // the order-k map about the reference, evaluated for the estimate (§3.3.2)
+  da_map,    // the order-k map about the reference, evaluated for the estimate (§3.3.2)
+  da_stm     // the autonomous order-4 map built once plus a per-cycle STM correction (§3.3.3, Alg. 3.2/3.3)
 };
 
 // How the continuous thrust profile becomes burns: each piece at the mean thrust over it (a
@@ -39,7 +41,7 @@ enum class DaBurnProfile { throttled, pulsed };
 
 struct DaSettings {
   DaArcMethod method = DaArcMethod::shooting;
-  int order = 2;                    // of the DA map (1 … 3)
+  int order = 2;                    // of the DA map (1 … 3; da_stm: the autonomous map's, 4 in the thesis)
   double arc_duration = 86400.0;    // s, the thrust arc (1 day in the thesis)
   double arc_step = 1800.0;         // s, RKF7(8) step of the arc
   double piece_duration = 1800.0;   // s, one piecewise-constant burn
@@ -92,6 +94,7 @@ class DaStationKeepingPlanner : public maneuver::Planner {
   std::optional<Epoch> next_plan_;
   std::optional<CycleTarget> last_target_;  // the target of the previous plan (reference of the DA map)
   std::optional<SeedModel> last_model_;     // the model (anchor) that target is expressed in
+  std::optional<EopMap> autonomous_map_;    // da_stm: the geopotential-only map, built at the first plan
   std::vector<DaCycleRecord> cycles_;
 };
 

@@ -317,10 +317,18 @@ leo::AocSettings parse_aoc(StrictTable t) {
 // 10 minutes, pieces of 30 minutes at the mean thrust.
 geo::DaSettings parse_da(StrictTable t) {
   geo::DaSettings d;
-  const std::string method = t.choice("method", "shooting", {"shooting", "da"});
-  d.method = method == "shooting" ? geo::DaArcMethod::shooting : geo::DaArcMethod::da_map;
-  if (d.method == geo::DaArcMethod::shooting && t.has("order")) t.fail("order", "the map order is only read with method = \"da\"");
-  d.order = static_cast<int>(t.integer("order", 2, 1, 3));
+  // dalaw (issue #13): "da_stm" (Carcano 2022 Alg. 3.2/3.3: the autonomous map, order 4 by default).
+  const std::string method = t.choice("method", "shooting", {"shooting", "da", "da_stm"});
+  d.method = method == "shooting" ? geo::DaArcMethod::shooting
+             : method == "da"     ? geo::DaArcMethod::da_map
+                                  : geo::DaArcMethod::da_stm;
+  if (d.method == geo::DaArcMethod::shooting && t.has("order"))
+    t.fail("order", "the map order is only read with method = \"da\" or \"da_stm\"");
+  if (d.method == geo::DaArcMethod::da_stm)
+    d.order = static_cast<int>(t.integer("order", 4, 1, 6));
+  else
+    d.order = static_cast<int>(t.integer("order", 2, 1, 3));
+  // dalaw (issue #13) — end
   // At least an hour (the arc must move the satellite), at most 5 days (beyond, the shooting from a
   // ballistic guess no longer converges reliably).
   d.arc_duration = t.bounded("arc_hours", 24.0, 1.0, 120.0) * 3600.0;

@@ -61,4 +61,38 @@ TEST(DaEopMap, OrderConvergesToShooting) {
   EXPECT_LT(previous_error, 0.01);
 }
 
+// DA + STM (Carcano 2022 §3.3.3, Alg. 3.2/3.3): the autonomous order-4 map (geopotential only,
+// built once about the slot's nominal state) and one STM correction in the full model. The
+// autonomous map alone ignores a day of Sun, Moon and SRP (measured: 11 % costate error, 12.4 km
+// miss); the STM correction — a Newton step on the full dynamics — must take most of that out: the
+// miss falls by at least 10× and the costates move towards shooting's. Measured for this start: DA +
+// STM misses by 242 m, the order-1 map of the full model by 55 m (docs/notes/da.md): per arc DA +
+// STM is not better than order 1; the thesis's ranking (order 1 fails the box, DA + STM keeps it to
+// 0.025°) is a statement on the year, checked by validation_da_table_3_5_slow.
+TEST(DaEopMap, DaPlusStmCorrectsTheAutonomousMap) {
+  const SeedModel m = make_seed_model(SeedModelParameters{}, kEpoch);
+  const Vec6d xn = nominal_slot_state(m, 60.0 * constants::deg, m.length_unit());
+  Vec6d ps, pt;
+  ps << 42165.0e3, 59.95 * constants::deg, 0.05 * constants::deg, 0.2, -2e-7 * constants::deg, 3e-7 * constants::deg;
+  pt << 42165.2e3, 60.035 * constants::deg, -0.033 * constants::deg, -0.05, -1e-7 * constants::deg, -1e-6 * constants::deg;
+  const Vec6d xs = seed_from_physical(m, ps), xt = seed_from_physical(m, pt);
+  const double t0 = 20.0 * 86400.0 / m.time_unit();
+  const EopArc shoot = solve_eop_shooting(m, t0, 86400.0, xs, xt, 3000.0);
+  ASSERT_TRUE(shoot.converged);
+  auto miss = [&](const Vec6d& l) {
+    const EopArc flown = propagate_eop_arc(m, t0, 86400.0, xs, l, xt, 3000.0);
+    const Vec6d err = seed_to_physical(m, flown.final_state) - seed_to_physical(m, xt);
+    return std::hypot(err[0], 42164e3 * std::hypot(err[1], err[2]));
+  };
+  const EopMap autonomous = build_autonomous_eop_map(m, 86400.0, xn, 4);
+  const Vec6d l_gg = eop_costate_from_map(autonomous, xs, xt);
+  const Vec6d l_stm = eop_costate_da_stm(m, autonomous, t0, xs, xt);
+  const Vec6d l_1 = eop_costate_from_map(build_eop_map(m, t0, 86400.0, xn, 1), xs, xt);
+  auto cerr = [&](const Vec6d& l) { return (l - shoot.costate0).norm() / shoot.costate0.norm(); };
+  std::printf("autonomous only: costate error %.3e, miss %.1f m; DA+STM: %.3e, %.3f m; order 1: %.3e, %.3f m\n",
+              cerr(l_gg), miss(l_gg), cerr(l_stm), miss(l_stm), cerr(l_1), miss(l_1));
+  EXPECT_LT(cerr(l_stm), 0.1 * cerr(l_gg));
+  EXPECT_LT(miss(l_stm), 0.1 * miss(l_gg));
+}
+
 }  // namespace
