@@ -12,6 +12,7 @@
 #include <string>
 
 #include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
 #include "sk/geo/da_eop_map.hpp"
 #include "sk/geo/da_model.hpp"
 #include "sk/geo/da_shooting.hpp"
@@ -26,6 +27,7 @@ struct YearResult {
   double delta_v = 0.0, burnt = 0.0;
   double west = 0.0, east = 0.0, lat = 0.0;  // deg, largest excursion beyond each edge during the drifts
   int arcs = 0;
+  std::string failed;  // why the year could not be flown to its end (order 1: the arc asks more than the tank)
 };
 
 TEST(DaTable3_5, FourMethodsOverTheYear) {
@@ -61,10 +63,17 @@ TEST(DaTable3_5, FourMethodsOverTheYear) {
         a = solve_eop_shooting(m, tc, arc, xc, xt, mass);
         EXPECT_TRUE(a.converged) << k;
       } else {
-        Vec6d l;
-        if (method == "da_stm") l = eop_costate_da_stm(m, autonomous, tc, xc, xt);
-        else l = eop_costate_from_map(build_eop_map(m, tc, arc, xn, method == "order1" ? 1 : 2), xc, xt);
-        a = propagate_eop_arc(m, tc, arc, xc, l, xt, mass);
+        try {
+          Vec6d l;
+          if (method == "da_stm") l = eop_costate_da_stm(m, autonomous, tc, xc, xt);
+          else l = eop_costate_from_map(build_eop_map(m, tc, arc, xn, method == "order1" ? 1 : 2), xc, xt);
+          a = propagate_eop_arc(m, tc, arc, xc, l, xt, mass);
+        } catch (const sk::Error& e) {
+          // A map far from its expansion point gives costates whose arc burns the whole satellite:
+          // the method has failed (the thesis's order 1, §3.4).
+          r.failed = "cycle " + std::to_string(k) + ": " + e.what();
+          break;
+        }
       }
       r.delta_v += a.delta_v;
       r.burnt += a.burnt_mass;
@@ -72,8 +81,9 @@ TEST(DaTable3_5, FourMethodsOverTheYear) {
       x = a.final_state;
       ++r.arcs;
     }
-    std::printf("%-8s: %d arcs, dv %.3f m/s, M_b %.3f kg, beyond the west edge %.4f deg, east %.4f deg, latitude %.4f deg\n",
-                method.c_str(), r.arcs, r.delta_v, r.burnt, r.west, r.east, r.lat);
+    std::printf("%-8s: %d arcs, dv %.3f m/s, M_b %.3f kg, beyond the west edge %.4f deg, east %.4f deg, latitude %.4f deg%s%s\n",
+                method.c_str(), r.arcs, r.delta_v, r.burnt, r.west, r.east, r.lat, r.failed.empty() ? "" : "; failed at ",
+                r.failed.c_str());
     return r;
   };
   const YearResult shoot = fly("shooting"), o2 = fly("order2"), stm = fly("da_stm"), o1 = fly("order1");
@@ -94,10 +104,14 @@ TEST(DaTable3_5, FourMethodsOverTheYear) {
   // costing at most 10 % more than shooting.
   EXPECT_LT(std::max({stm.west, stm.east, stm.lat}), 0.1);
   EXPECT_NEAR(stm.delta_v / shoot.delta_v, 1.0, 0.10);
-  // Order 1 fails the box (§3.4: more time out than in, r oscillating by ≈ 50 km): well beyond it.
-  EXPECT_GT(std::max({o1.west, o1.east, o1.lat}), 0.05);
+  // The three other methods fly the whole year.
+  EXPECT_TRUE(shoot.failed.empty() && o2.failed.empty() && stm.failed.empty()) << shoot.failed << o2.failed << stm.failed;
+  // Order 1 fails the box (§3.4: more time out than in, r oscillating by ≈ 50 km): well beyond it,
+  // or an arc that cannot be flown at all.
+  const double o1_excursion = o1.failed.empty() ? std::max({o1.west, o1.east, o1.lat}) : HUGE_VAL;
+  EXPECT_GT(o1_excursion, 0.05);
   // The ranking of §3.4: order 1 worst, then DA + STM, then order 2.
-  EXPECT_GT(std::max({o1.west, o1.east, o1.lat}), std::max({stm.west, stm.east, stm.lat}));
+  EXPECT_GT(o1_excursion, std::max({stm.west, stm.east, stm.lat}));
 }
 
 }  // namespace

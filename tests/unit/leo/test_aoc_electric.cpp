@@ -13,8 +13,12 @@
 #include "sk/leo/aoc_electric.hpp"
 #include "sk/leo/aoc_horizon.hpp"
 #include "sk/leo/reference_orbit.hpp"
+#include "tests/unit/leo/aoc_test_case.hpp"
 
 namespace {
+
+using sk::leo::test::LeoCase;
+using sk::leo::test::raan_crossing_at;
 
 using namespace sk;
 using namespace sk::leo;
@@ -68,27 +72,6 @@ TEST(AocElectric, SpreadsOverRankedSlotsUntilMetOrOut) {
   EXPECT_EQ(spread_over_slots(1.0, caps), (std::vector<double>{0.3, 0.3, 0.3}));  // slots run out
   EXPECT_EQ(spread_over_slots(0.2, caps), (std::vector<double>{0.2, 0.0, 0.0}));
   EXPECT_THROW(spread_over_slots(std::nan(""), caps), InputError);
-}
-
-struct LeoCase {
-  ZonalHarmonics z = egm96_zonal_harmonics();
-  ReferenceOrbit ref = [this] {
-    ReferenceOrbitSettings s;
-    s.cycle = {385, 27};
-    return ReferenceOrbit(s, z);
-  }();
-  CircularElements m = ref.mean_at_epoch();
-  double T = ref.nodal_period();
-  AocMargins margins{3e-5, 2e-5, 6e-5, 6e-5, 4e-5};
-  AocHorizons horizons{4, 3, 40};
-};
-
-DeviationModel raan_crossing_at(const LeoCase& s, double t_cross) {
-  DeviationModel d;
-  d.raan_acceleration = 2e-17;
-  d.raan_rate = 2e-11;
-  d.raan = s.margins.raan_threshold - d.raan_rate * t_cross - 0.5 * d.raan_acceleration * t_cross * t_cross;
-  return d;
 }
 
 // The impulsive out-of-plane law at t (no other burns), evaluated here from its parts.

@@ -10,24 +10,15 @@
 #include "sk/core/error.hpp"
 #include "sk/leo/aoc_horizon.hpp"
 #include "sk/leo/reference_orbit.hpp"
+#include "tests/unit/leo/aoc_test_case.hpp"
 
 namespace {
 
+using sk::leo::test::LeoCase;
+using sk::leo::test::raan_crossing_at;
+
 using namespace sk;
 using namespace sk::leo;
-
-struct LeoCase {
-  ZonalHarmonics z = egm96_zonal_harmonics();
-  ReferenceOrbit ref = [this] {
-    ReferenceOrbitSettings s;
-    s.cycle = {385, 27};
-    return ReferenceOrbit(s, z);
-  }();
-  CircularElements m = ref.mean_at_epoch();
-  double T = ref.nodal_period();
-  AocMargins margins{3e-5, 2e-5, 6e-5, 6e-5, 4e-5};
-  AocHorizons horizons{4, 3, 40};
-};
 
 TEST(AocHorizon, LimitDateOfALinearDriftIsTheClosedFormCrossing) {
   // ΔΩ = x0 + ẋ τ (no curvature, no burns): |ΔΩ| reaches the threshold at (thr − x0)/ẋ; Δα at rest.
@@ -63,15 +54,6 @@ TEST(AocHorizon, LimitDateOfALinearDriftIsTheClosedFormCrossing) {
   EXPECT_EQ(find_limit(out, {}, s.m, s.z, s.margins, 0.0, 1e8, s.T / 8)->t, 0.0);
   out.raan_rate = -1e-11;
   EXPECT_NEAR(find_limit(out, {}, s.m, s.z, s.margins, 0.0, 1e8, s.T / 8)->t, 7e6, 2e-3);
-}
-
-// A ΔΩ model with curvature ΔΩ̈ > 0 whose threshold crossing falls at `t_cross`.
-DeviationModel raan_crossing_at(const LeoCase& s, double t_cross) {
-  DeviationModel d;
-  d.raan_acceleration = 2e-17;
-  d.raan_rate = 2e-11;
-  d.raan = s.margins.raan_threshold - d.raan_rate * t_cross - 0.5 * d.raan_acceleration * t_cross * t_cross;
-  return d;
 }
 
 TEST(AocHorizon, NewBurnOnlyInTheOrbitAfterTheSemiFrozenHorizon) {
