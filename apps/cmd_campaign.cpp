@@ -38,8 +38,10 @@ struct CampaignArguments {
   std::string output_dir;
   std::optional<std::string> jobs;
   std::optional<std::string> case_index;
+  std::optional<std::string> rank_timeout;
   bool resume = false;
   bool quiet = false;
+  bool keep_ephemeris = false;
   std::string database;  // summarize
   std::string csv;       // summarize
 };
@@ -80,10 +82,14 @@ int run_campaign(const CampaignArguments& a) {
   if (a.output_dir.empty()) throw InputError("campaign: give the output directory (--output DIR)");
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const unsigned jobs = a.jobs ? static_cast<unsigned>(parse_count(*a.jobs, "--jobs", 1, 1024)) : hardware;
+  const campaign::RankWatch watch =
+      campaign::rank_watch(a.rank_timeout ? static_cast<double>(parse_count(*a.rank_timeout, "--rank-timeout", 1, 86400))
+                                          : campaign::RankWatch{}.timeout);
   // Every case's scenario is built and checked here, before any work.
   const campaign::Campaign c = campaign::read_campaign(a.campaign_file);
   if (a.case_index) {
     if (a.resume) throw InputError("campaign: --case and --resume exclude each other");
+    if (a.keep_ephemeris) throw InputError("campaign: --case writes the case's full results already; drop --keep-ephemeris");
     const std::uint64_t k = parse_count(*a.case_index, "--case", 0, static_cast<std::uint64_t>(INT64_MAX));
     return run_one_case(c, k, a.output_dir, a.quiet);
   }
@@ -94,6 +100,7 @@ int run_campaign(const CampaignArguments& a) {
   fs::create_directories(a.output_dir, ec);
   if (ec) throw InputError(a.output_dir, 0, "", "cannot create the output directory: " + ec.message());
   const std::string db = (fs::path(a.output_dir) / "campaign.sqlite").string();
+  const std::string keep = a.keep_ephemeris ? (fs::path(a.output_dir) / "cases").string() : std::string();
   const bool terminal = !a.quiet && isatty(STDERR_FILENO);
   auto show = [](const campaign::ExecutionProgress& p) {
     fmt::print(stderr, "\r{}\033[K", campaign::progress_line(p));
@@ -103,10 +110,11 @@ int run_campaign(const CampaignArguments& a) {
     // Every rank has read and checked the campaign; rank 0 coordinates and reports.
     std::function<void(const campaign::ExecutionProgress&)> progress;
     if (terminal) progress = show;
-    const campaign::MpiRun m = campaign::run_campaign_mpi(c, db, a.resume, progress);
+    const campaign::MpiRun m = campaign::run_campaign_mpi(c, db, a.resume, progress, watch, keep);
     if (!m.coordinator) return exit_ok;
     if (terminal) fmt::print(stderr, "\n");
     fmt::print("campaign {}: {} cases run on {} MPI ranks\n", c.name, m.run, m.ranks);
+    for (const std::string& note : m.notes) fmt::print("note: {}\n", note);
     return report(c, db, a.output_dir, m.failed, m.run);
   }
   campaign::Store store(db, a.resume ? campaign::Store::Mode::resume : campaign::Store::Mode::create, &c);
@@ -120,6 +128,7 @@ int run_campaign(const CampaignArguments& a) {
   std::fflush(stdout);
   campaign::ExecutionOptions options;
   options.jobs = jobs;
+  options.keep_directory = keep;
   if (terminal) options.progress = show;
   const std::uint64_t failed = campaign::run_cases(c, pending, store, options);
   if (terminal) fmt::print(stderr, "\n");
@@ -148,6 +157,11 @@ void register_campaign(CLI::App& app) {
   sub->add_option("--case", args->case_index, "Run case k alone and write its results into the output directory");
   sub->add_flag("--resume", args->resume, "Run only the cases the output directory's database lacks");
   sub->add_flag("-q,--quiet", args->quiet, "No progress line");
+  sub->add_flag("--keep-ephemeris", args->keep_ephemeris,
+                "Also write each case's full run results (ephemeris.oem included) to DIR/cases/case-NNNNNN/");
+  sub->add_option("--rank-timeout", args->rank_timeout,
+                  "Under mpirun: seconds of silence after which a rank is lost and its case re-issued (default 120; "
+                  "give mpirun --enable-recovery so that the job outlives the rank)");
   auto* summarize = sub->add_subcommand("summarize", "Statistics of a campaign database (mean, max, percentiles)");
   summarize->add_option("database", args->database, "campaign.sqlite of a campaign")->required()->check(CLI::ExistingFile);
   summarize->add_option("--csv", args->csv, "Also write the statistics as CSV to this file");

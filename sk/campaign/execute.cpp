@@ -5,10 +5,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
 #include "sk/core/error.hpp"
+#include "sk/io/results.hpp"
 #include "sk/sim/closed_loop.hpp"
 
 namespace sk::campaign {
@@ -31,7 +33,14 @@ std::string duration_text(double s) {
 
 }  // namespace
 
-CaseOutcome run_case(const Campaign& campaign, const CampaignCase& k, sim::Scenario* scenario_out) {
+std::string case_directory_name(std::uint64_t k) {
+  std::string digits = std::to_string(k);
+  if (digits.size() < 6) digits.insert(0, 6 - digits.size(), '0');
+  return "case-" + digits;
+}
+
+CaseOutcome run_case(const Campaign& campaign, const CampaignCase& k, sim::Scenario* scenario_out,
+                     const std::string& keep_directory) {
   CaseOutcome out;
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_seconds();
@@ -40,6 +49,13 @@ CaseOutcome run_case(const Campaign& campaign, const CampaignCase& k, sim::Scena
     sim::RunOptions options;
     options.run = k.run;
     sim::RunResults r = sim::run(scenario, options);
+    if (!keep_directory.empty()) {
+      try {
+        io::write_results(r, (std::filesystem::path(keep_directory) / case_directory_name(k.index)).string());
+      } catch (const std::exception& e) {
+        throw Error(std::string("its results could not be written (--keep-ephemeris): ") + e.what());
+      }
+    }
     for (auto& s : r.satellites) std::vector<sim::EphemerisSample>().swap(s.ephemeris);
     out.results = std::move(r);
     if (scenario_out) *scenario_out = std::move(scenario);
@@ -71,7 +87,7 @@ std::uint64_t run_cases(const Campaign& campaign, const std::vector<std::uint64_
       if (i >= cases.size()) return;
       const CampaignCase c = campaign.expand(cases[i]);
       sim::Scenario scenario;
-      CaseOutcome outcome = run_case(campaign, c, &scenario);
+      CaseOutcome outcome = run_case(campaign, c, &scenario, options.keep_directory);
       if (!outcome.results) {
         try {
           scenario = case_scenario(campaign, c);  // for the seed column; checked before the campaign

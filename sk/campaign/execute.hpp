@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "sk/campaign/campaign.hpp"
@@ -17,8 +18,14 @@ namespace sk::campaign {
 
 // Runs case `k` (its scenario is built from the campaign). A NumericalError or any other failure
 // of the run is caught and returned as the outcome's error: one bad case does not stop a campaign.
-// The results keep burns, timeline and metrics; the ephemeris is dropped.
-CaseOutcome run_case(const Campaign& campaign, const CampaignCase& k, sim::Scenario* scenario_out = nullptr);
+// The results keep burns, timeline and metrics; the ephemeris is dropped. With a `keep_directory`
+// (`stationkeep campaign --keep-ephemeris`), the case first writes its full results — what
+// `stationkeep run` writes, ephemeris.oem included — into keep_directory/case-NNNNNN
+// (case_directory_name), whole or not at all; a failure to write them fails the case.
+CaseOutcome run_case(const Campaign& campaign, const CampaignCase& k, sim::Scenario* scenario_out = nullptr,
+                     const std::string& keep_directory = {});
+// "case-000042" for case 42.
+std::string case_directory_name(std::uint64_t k);
 
 struct ExecutionProgress {
   std::uint64_t done = 0, failed = 0, total = 0;
@@ -29,6 +36,7 @@ struct ExecutionProgress {
 struct ExecutionOptions {
   unsigned jobs = 1;  // threads (≥ 1)
   std::function<void(const ExecutionProgress&)> progress;  // after each case, under the store's lock
+  std::string keep_directory;  // when set, every case's full results go there (run_case)
 };
 
 // Runs `cases` (indices of the campaign) on `options.jobs` threads, writing each to `store`.

@@ -5,15 +5,22 @@
 // (MPI_Iprobe and a 5 ms sleep) instead of blocking in MPI_Recv, which in Open MPI spins a core.
 // The tables equal a threaded run's (the outcome bytes are the doubles themselves).
 //
-// A rank that dies: Open MPI 4.1 (Debian 12) ends the whole job when a rank exits abnormally (no
-// ULFM), so its cases cannot be re-issued within the job; every finished case is in the database
-// and `mpirun ... campaign ... --resume` re-issues the dead rank's case with the others left.
+// A rank that dies: by default Open MPI 4.1 (Debian 12) ends the whole job when a rank exits
+// abnormally; every finished case is in the database and `mpirun ... campaign ... --resume` runs
+// the rest. Under `mpirun --enable-recovery` the survivors go on, but Open MPI 4.1 (no ULFM) tells
+// them nothing: each worker therefore sends a heartbeat while its case runs, and the coordinator
+// declares a rank lost when it has heard nothing from it for RankWatch::timeout. The lost rank's
+// case goes back to the head of the queue, the campaign finishes on the others, and MpiRun::notes
+// says what happened. A lost rank that answers after all (it was stopped, not dead) gets no more
+// work, and its late result is kept only if the re-issued copy has not been recorded first: the
+// two are the same bits (case k is deterministic), so the tables equal a run without the loss.
 // Optional at build time: without MPI (libopenmpi-dev) mpi_built() is false and the command says so.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "sk/campaign/campaign.hpp"
 #include "sk/campaign/execute.hpp"
@@ -28,12 +35,23 @@ struct MpiRun {
   bool coordinator = false;  // rank 0 (prints and summarises)
   int ranks = 1;
   std::uint64_t run = 0, failed = 0;  // cases run in this job, failed among them (coordinator)
+  std::vector<std::string> notes;      // ranks lost and cases re-issued (coordinator)
 };
 
+// How the coordinator watches its worker ranks (seconds).
+struct RankWatch {
+  double timeout = 120.0;  // silence after which a rank is lost
+  double heartbeat = 10.0;  // a worker's message interval while its case runs (< timeout)
+};
+// The watch for a timeout: heartbeats at a quarter of it, between 0.05 s and 10 s.
+RankWatch rank_watch(double timeout_seconds);
+
 // Called by every rank: the coordinator opens `database` (created, or resumed when `resume`) and
-// distributes the cases it lacks; the others run what they are given. Initialises and finalises
-// MPI. Throws InputError when stationkeep was built without MPI.
+// distributes the cases it lacks; the others run what they are given. With a `keep_directory`,
+// every case also writes its full results there (run_case; the ranks must share that file system).
+// Initialises and finalises MPI. Throws InputError when stationkeep was built without MPI.
 MpiRun run_campaign_mpi(const Campaign& campaign, const std::string& database, bool resume,
-                        const std::function<void(const ExecutionProgress&)>& progress);
+                        const std::function<void(const ExecutionProgress&)>& progress,
+                        const RankWatch& watch = {}, const std::string& keep_directory = {});
 
 }  // namespace sk::campaign

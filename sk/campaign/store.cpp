@@ -123,6 +123,7 @@ Store::Store(const std::string& path, Mode mode, const Campaign* campaign) : pat
     sqlite3_busy_timeout(db_, 10000);
     if (mode == Mode::create) {
       if (!campaign) throw InternalError("Store: creating a database needs its campaign");
+      use_write_ahead_log();
       exec("BEGIN IMMEDIATE");
       exec(schema);
       Statement meta(db_, "INSERT INTO campaign VALUES (?, ?)", path_);
@@ -157,6 +158,7 @@ Store::Store(const std::string& path, Mode mode, const Campaign* campaign) : pat
       if (metadata("fingerprint") != campaign->fingerprint())
         throw InputError(path, 0, "", "the database belongs to another campaign (or the campaign or its scenario "
                                       "changed since): its cases would not match; use a new output directory");
+      use_write_ahead_log();
     }
   } catch (const sk::InputError&) {
     sqlite3_close(db_);
@@ -167,6 +169,17 @@ Store::Store(const std::string& path, Mode mode, const Campaign* campaign) : pat
     db_ = nullptr;
     throw InputError(path, 0, "", std::string("not a usable campaign database (") + e.what() + ")");
   }
+}
+
+// Write-ahead log, synced at checkpoints rather than at every commit: a case's transaction then
+// costs its CPU time (≈ 2 ms for a year of burns and hourly samples) instead of two fsyncs
+// (≈ 23 ms on this machine's disk: bench_campaign CampaignStoreWrite), which matters for rank 0
+// of a many-rank campaign. A killed process (SIGINT, SIGKILL) still loses no committed case; a
+// power cut or OS crash may roll back the last few, never leave a half-written one — `--resume`
+// reruns them (SQLite's documented guarantee for WAL with synchronous=NORMAL).
+void Store::use_write_ahead_log() {
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
 }
 
 Store::~Store() { sqlite3_close(db_); }

@@ -56,6 +56,7 @@ class Store {
 
  private:
   void exec(const std::string& sql) const;
+  void use_write_ahead_log();
   std::string path_;
   ::sqlite3* db_ = nullptr;
 };

@@ -22,6 +22,14 @@ sk_campaign_refused(jobs_zero "input error: option --jobs '0': give a whole numb
                     campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --jobs 0)
 sk_campaign_refused(jobs_garbage "input error: option --jobs 'two': give a whole number from 1 to 1024"
                     campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --jobs two)
+sk_campaign_refused(rank_timeout_zero "input error: option --rank-timeout '0': give a whole number from 1 to 86400"
+                    campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --rank-timeout 0)
+sk_campaign_refused(rank_timeout_nan "input error: option --rank-timeout 'nan': give a whole number from 1 to 86400"
+                    campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --rank-timeout nan)
+sk_campaign_refused(rank_timeout_huge "input error: option --rank-timeout '1e9': give a whole number from 1 to 86400"
+                    campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --rank-timeout 1e9)
+sk_campaign_refused(keep_with_case "input error: campaign: --case writes the case's full results already; drop --keep-ephemeris"
+                    campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --case 1 --keep-ephemeris)
 sk_campaign_refused(case_out_of_range "input error: .*small.toml: case 2 does not exist: the campaign has 2 cases \\(0 to 1\\)"
                     campaign ${campaign_inputs}/small.toml -o ${campaign_work}/x --case 2)
 sk_campaign_refused(case_negative "input error: option --case '-1'"
@@ -54,6 +62,18 @@ set_tests_properties(cli.campaign.summarize PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "2 of 2 cases finished.*dv_total_mps.*statistics written")
 set_tests_properties(cli.campaign.case_1 PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "case 1 of 2: parameter case 0, run 1.*results written")
+# --keep-ephemeris: every case's full results beside the database (their content against the
+# store: tests/unit/campaign/test_execute.cpp).
+add_test(NAME cli.campaign.keep_ephemeris
+         COMMAND stationkeep campaign ${campaign_inputs}/small.toml -o ${campaign_work}/keep -q -j 2 --keep-ephemeris)
+add_test(NAME cli.campaign.keep_ephemeris.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${campaign_work}/keep)
+add_test(NAME cli.campaign.keep_ephemeris.oem
+         COMMAND ${CMAKE_COMMAND} -E cat ${campaign_work}/keep/cases/case-000001/ephemeris.oem)
+set_tests_properties(cli.campaign.keep_ephemeris.clean PROPERTIES LABELS unit FIXTURES_SETUP cli-campaign-keep-clean)
+set_tests_properties(cli.campaign.keep_ephemeris PROPERTIES LABELS unit FIXTURES_REQUIRED cli-campaign-keep-clean
+                     FIXTURES_SETUP cli-campaign-keep PASS_REGULAR_EXPRESSION "2 of 2 cases finished")
+set_tests_properties(cli.campaign.keep_ephemeris.oem PROPERTIES LABELS unit FIXTURES_REQUIRED cli-campaign-keep
+                     PASS_REGULAR_EXPRESSION "CCSDS_OEM_VERS += 2.0.*STOP_TIME += [0-9T:.-]+.*META_STOP")
 # Under mpirun -np 2 (Open MPI, when the build has MPI): the same tables as the threaded run.
 find_program(SK_MPIRUN NAMES mpirun mpiexec)
 if(SK_CAMPAIGN_MPI AND SK_MPIRUN)
@@ -65,6 +85,13 @@ if(SK_CAMPAIGN_MPI AND SK_MPIRUN)
   # LSan cannot name, so no suppression file can match them): leak detection is off for this one
   # test, every other ASan check stays on. The threaded campaign tests keep leak detection.
   set_tests_properties(cli.campaign.mpi PROPERTIES LABELS "unit" TIMEOUT 600
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1")
+  # Under mpirun --enable-recovery -np 3 with rank 2 killed in the middle of a case: its case is
+  # re-issued and the tables equal the threaded run's (4 cases of 180 days, ≈ 10 s CPU).
+  add_test(NAME cli.campaign.mpi_lost_rank
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_mpi_lost_rank.py ${SK_MPIRUN}
+                   $<TARGET_FILE:stationkeep> ${campaign_inputs}/lost-rank.toml ${campaign_work}/lost-rank)
+  set_tests_properties(cli.campaign.mpi_lost_rank PROPERTIES LABELS "unit" TIMEOUT 900
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1")
 else()
   # Without MPI the command says so when started by mpirun (OMPI_COMM_WORLD_SIZE set).

@@ -8,6 +8,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -101,16 +102,16 @@ TEST(CampaignExecution, ThreadedSerialAndResumedCampaignsFillIdenticalTables) {
   std::vector<std::uint64_t> all{0, 1, 2, 3};
   {
     Store s((dir / "serial.sqlite").string(), Store::Mode::create, &c);
-    EXPECT_EQ(run_cases(c, all, s, {1, {}}), 0u);
+    EXPECT_EQ(run_cases(c, all, s, {1, {}, {}}), 0u);
   }
   {
     Store s((dir / "threaded.sqlite").string(), Store::Mode::create, &c);
-    EXPECT_EQ(run_cases(c, all, s, {2, {}}), 0u);
+    EXPECT_EQ(run_cases(c, all, s, {2, {}, {}}), 0u);
   }
   {
     // An interrupted campaign: cases 2 and 0 finished, then the process stopped.
     Store s((dir / "resumed.sqlite").string(), Store::Mode::create, &c);
-    run_cases(c, {2, 0}, s, {2, {}});
+    run_cases(c, {2, 0}, s, {2, {}, {}});
   }
   {
     Store s((dir / "resumed.sqlite").string(), Store::Mode::resume, &c);
@@ -119,7 +120,7 @@ TEST(CampaignExecution, ThreadedSerialAndResumedCampaignsFillIdenticalTables) {
     std::vector<std::uint64_t> rest;
     for (std::uint64_t k : all)
       if (!done.count(k)) rest.push_back(k);
-    run_cases(c, rest, s, {2, {}});
+    run_cases(c, rest, s, {2, {}, {}});
   }
   const std::string serial = tables((dir / "serial.sqlite").string());
   EXPECT_GT(serial.size(), 1000u);
@@ -159,6 +160,54 @@ TEST(CampaignExecution, ThreadedSerialAndResumedCampaignsFillIdenticalTables) {
     EXPECT_NE(std::string(e.what()).find("belongs to another campaign"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Store((dir / "serial.sqlite").string(), Store::Mode::create, &c), InputError);
+  fs::remove_all(dir);
+}
+
+// --keep-ephemeris: each case's full results (what `stationkeep run` writes) in cases/case-NNNNNN,
+// hourly ephemeris samples over the whole span, one maneuvers.csv row per burn of the store, and
+// the store's tables unchanged by keeping them; an unwritable location fails the case, not the run.
+TEST(CampaignExecution, KeptResultsCoverTheRunAndAgreeWithTheStore) {
+  const Campaign c = parse_campaign("runs = 2\n[[case]]\n\"time.duration_days\" = 14\n", "unit.toml", "");
+  const fs::path dir = scratch("keep");
+  fs::create_directories(dir);
+  const std::vector<std::uint64_t> all{0, 1};
+  {
+    Store plain((dir / "plain.sqlite").string(), Store::Mode::create, &c);
+    EXPECT_EQ(run_cases(c, all, plain, {2, {}, {}}), 0u);
+    Store kept((dir / "kept.sqlite").string(), Store::Mode::create, &c);
+    EXPECT_EQ(run_cases(c, all, kept, {2, {}, (dir / "cases").string()}), 0u);
+  }
+  EXPECT_EQ(tables((dir / "kept.sqlite").string()), tables((dir / "plain.sqlite").string()));
+  for (std::uint64_t k : all) {
+    const fs::path cd = dir / "cases" / case_directory_name(k);
+    ASSERT_TRUE(fs::exists(cd / "ephemeris.oem")) << cd;
+    std::ifstream oem(cd / "ephemeris.oem");
+    std::string line;
+    int samples = 0;
+    while (std::getline(oem, line))
+      if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) ++samples;
+    EXPECT_EQ(samples, 14 * 24 + 1) << "hourly samples over 14 days, both ends";
+    std::ifstream csv(cd / "maneuvers.csv");
+    int rows = -1;  // the header
+    while (std::getline(csv, line)) ++rows;
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open_v2((dir / "kept.sqlite").string().c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+    sqlite3_stmt* s = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(h, ("SELECT COUNT(*) FROM burns WHERE case_index = " + std::to_string(k)).c_str(), -1,
+                                 &s, nullptr),
+              SQLITE_OK);
+    ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+    EXPECT_EQ(rows, sqlite3_column_int(s, 0));
+    EXPECT_GT(rows, 0);
+    sqlite3_finalize(s);
+    sqlite3_close(h);
+  }
+  EXPECT_EQ(case_directory_name(123456789), "case-123456789");
+  // The keep location is a file: the case fails with the reason, the campaign goes on.
+  std::ofstream(dir / "a-file") << "x";
+  const CaseOutcome bad = run_case(c, c.expand(0), nullptr, (dir / "a-file").string());
+  EXPECT_FALSE(bad.results.has_value());
+  EXPECT_NE(bad.error.find("its results could not be written (--keep-ephemeris)"), std::string::npos) << bad.error;
   fs::remove_all(dir);
 }
 
