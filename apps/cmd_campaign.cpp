@@ -23,10 +23,12 @@
 #include "sk/campaign/campaign.hpp"
 #include "sk/campaign/execute.hpp"
 #include "sk/campaign/mpi.hpp"
+#include "sk/campaign/report.hpp"
 #include "sk/campaign/store.hpp"
 #include "sk/campaign/summarize.hpp"
 #include "sk/core/error.hpp"
 #include "sk/io/atomic_file.hpp"
+#include "sk/io/report.hpp"
 #include "sk/io/results.hpp"
 #include "sk/sim/closed_loop.hpp"
 
@@ -42,11 +44,13 @@ struct CampaignArguments {
   bool resume = false;
   bool quiet = false;
   bool keep_ephemeris = false;
+  bool report = false;
   std::string database;  // summarize
   std::string csv;       // summarize
 };
 
-int run_one_case(const campaign::Campaign& c, std::uint64_t k, const std::string& dir, bool quiet) {
+int run_one_case(const campaign::Campaign& c, std::uint64_t k, const std::string& dir, bool quiet,
+                 const std::string& plotly_js) {
   const campaign::CampaignCase cc = c.expand(k);
   const sim::Scenario scenario = campaign::case_scenario(c, cc);
   sim::RunOptions options;
@@ -58,18 +62,20 @@ int run_one_case(const campaign::Campaign& c, std::uint64_t k, const std::string
   io::write_results(results, dir);
   std::cout << io::summary_table(results);
   fmt::print("results written to {}/\n", dir);
+  if (!plotly_js.empty()) fmt::print("report written to {}\n", io::write_report_with(dir, plotly_js));
   return exit_ok;
 }
 
 // The statistics on the terminal and in DIR/summary.csv (written atomically).
 int report(const campaign::Campaign& c, const std::string& db, const std::string& dir, std::uint64_t failed,
-           std::uint64_t run) {
+           std::uint64_t run, const std::string& plotly_js) {
   (void)c;
   const campaign::CampaignStatistics stats = campaign::summarize(db);
   io::write_file_atomically(std::filesystem::path(dir) / "summary.csv", campaign::statistics_csv(stats));
   std::cout << campaign::statistics_table(stats);
   fmt::print("results in {} (tables cases, satellite_summary, burns, cycles, pairs, timings) and {}/summary.csv\n",
              db, dir);
+  if (!plotly_js.empty()) fmt::print("report written to {}\n", campaign::write_campaign_report(dir, plotly_js));
   if (failed) {
     fmt::print(stderr, "stationkeep: {} of {} cases failed (their errors are in the cases table)\n", failed, run);
     return exit_partial;
@@ -85,13 +91,15 @@ int run_campaign(const CampaignArguments& a) {
   const campaign::RankWatch watch =
       campaign::rank_watch(a.rank_timeout ? static_cast<double>(parse_count(*a.rank_timeout, "--rank-timeout", 1, 86400))
                                           : campaign::RankWatch{}.timeout);
+  // plotly.js (Debian python3-plotly) for --report is read first: a missing library stops nothing half-way.
+  const std::string plotly_js = a.report ? io::read_plotly_js() : std::string();
   // Every case's scenario is built and checked here, before any work.
   const campaign::Campaign c = campaign::read_campaign(a.campaign_file);
   if (a.case_index) {
     if (a.resume) throw InputError("campaign: --case and --resume exclude each other");
     if (a.keep_ephemeris) throw InputError("campaign: --case writes the case's full results already; drop --keep-ephemeris");
     const std::uint64_t k = parse_count(*a.case_index, "--case", 0, static_cast<std::uint64_t>(INT64_MAX));
-    return run_one_case(c, k, a.output_dir, a.quiet);
+    return run_one_case(c, k, a.output_dir, a.quiet, plotly_js);
   }
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -115,7 +123,7 @@ int run_campaign(const CampaignArguments& a) {
     if (terminal) fmt::print(stderr, "\n");
     fmt::print("campaign {}: {} cases run on {} MPI ranks\n", c.name, m.run, m.ranks);
     for (const std::string& note : m.notes) fmt::print("note: {}\n", note);
-    return report(c, db, a.output_dir, m.failed, m.run);
+    return report(c, db, a.output_dir, m.failed, m.run, plotly_js);
   }
   campaign::Store store(db, a.resume ? campaign::Store::Mode::resume : campaign::Store::Mode::create, &c);
   const std::set<std::uint64_t> finished = store.finished_cases();
@@ -132,7 +140,7 @@ int run_campaign(const CampaignArguments& a) {
   if (terminal) options.progress = show;
   const std::uint64_t failed = campaign::run_cases(c, pending, store, options);
   if (terminal) fmt::print(stderr, "\n");
-  return report(c, db, a.output_dir, failed, pending.size());
+  return report(c, db, a.output_dir, failed, pending.size(), plotly_js);
 }
 
 int run_summarize(const CampaignArguments& a) {
@@ -157,6 +165,7 @@ void register_campaign(CLI::App& app) {
   sub->add_option("--case", args->case_index, "Run case k alone and write its results into the output directory");
   sub->add_flag("--resume", args->resume, "Run only the cases the output directory's database lacks");
   sub->add_flag("-q,--quiet", args->quiet, "No progress line");
+  sub->add_flag("--report", args->report, "Also write DIR/report.html: the runs' distributions per case (offline plots)");
   sub->add_flag("--keep-ephemeris", args->keep_ephemeris,
                 "Also write each case's full run results (ephemeris.oem included) to DIR/cases/case-NNNNNN/");
   sub->add_option("--rank-timeout", args->rank_timeout,

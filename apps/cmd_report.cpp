@@ -2,14 +2,16 @@
 // of Debian python3-plotly inlined, no network needed) of the results of a run (summary table, box,
 // ΔV, on-times, e/i vectors with their windows, fleet distances and sensor angles) or of a cam
 // design (Δv map over the grid, the chosen manoeuvre), the kind read from its summary.json
-// (sk/io/report.hpp).
+// (sk/io/report.hpp), or of a campaign (the distributions of its runs, sk/campaign/report.hpp).
 #include <fmt/core.h>
 
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "apps/commands.hpp"
+#include "sk/campaign/report.hpp"
 #include "sk/io/report.hpp"
 
 namespace sk::app {
@@ -22,8 +24,10 @@ void register_report(CLI::App& app) {
   };
   auto args = std::make_shared<Arguments>();
   auto* sub = app.add_subcommand(
-      "report", "Write report.html (plots, offline) for the results directory of `stationkeep run` or `cam design`");
-  sub->add_option("results_dir", args->directory, "Results directory of `stationkeep run` or `stationkeep cam design`")
+      "report",
+      "Write report.html (plots, offline) for the results directory of `stationkeep run`, `cam design` or `campaign`");
+  sub->add_option("results_dir", args->directory,
+                  "Results directory of `stationkeep run`, `stationkeep cam design` or `stationkeep campaign`")
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("--plotly-js", args->plotly_js, "plotly.js to inline (Debian python3-plotly)")->capture_default_str();
@@ -44,6 +48,13 @@ void register_report(CLI::App& app) {
         return "";
       });
   sub->callback([args] {
+    // The output directory of `stationkeep campaign` holds campaign.sqlite and no summary.json.
+    const std::filesystem::path dir(args->directory);
+    if (std::filesystem::exists(dir / "campaign.sqlite") && !std::filesystem::exists(dir / "summary.json")) {
+      const std::string path = campaign::write_campaign_report(args->directory, io::read_plotly_js(args->plotly_js));
+      fmt::print("report written to {}\n", path);
+      return;
+    }
     io::ReportOptions options;
     options.safety_distance_km = args->safety_distance_km;
     const std::string path = io::write_report(args->directory, args->plotly_js, options);

@@ -212,6 +212,7 @@
 #include "sk/campaign/summarize.hpp"
 #include "sk/campaign/wire.hpp"
 #include "sk/campaign/mpi.hpp"
+#include "sk/campaign/report.hpp"
 
 // [leodrift, issue #16] solid-Earth tides, CMA-ES and the AOC margin tuning
 #include "sk/dynamics/solid_earth_tides.hpp"

@@ -3,7 +3,7 @@
 # both in scripts/setup.sh), distribution across MPI ranks. SK_WITH_MPI=OFF builds without MPI.
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
-sk_module(campaign DEPS sk_io sk_sim PRIVATE_DEPS tomlplusplus::tomlplusplus SQLite::SQLite3 Threads::Threads)
+sk_module(campaign DEPS sk_io sk_sim PRIVATE_DEPS tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt SQLite::SQLite3 Threads::Threads)
 option(SK_WITH_MPI "Build the MPI campaign runner when MPI is found" ON)
 if(SK_WITH_MPI)
   find_package(MPI COMPONENTS CXX)  # the C API through the CXX component (the project enables C++ only)

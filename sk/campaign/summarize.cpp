@@ -36,6 +36,7 @@ FigureStatistics statistics(std::vector<double> v) {
   f.p90 = percentile(v, 90);
   f.min = v.front();
   f.max = v.back();
+  f.values = std::move(v);
   return f;
 }
 

@@ -17,6 +17,7 @@ struct FigureStatistics {
   std::string figure;     // a satellite_summary column, e.g. "dv_total_mps"
   std::size_t count = 0;
   double mean = 0, std_dev = 0, min = 0, median = 0, p90 = 0, max = 0;
+  std::vector<double> values;  // the runs' values, ascending (the report's distributions)
 };
 
 struct CampaignStatistics {

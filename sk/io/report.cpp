@@ -118,23 +118,8 @@ json texts(const CsvTable& t, const std::vector<std::vector<std::string>>& rows,
   return a;
 }
 
-std::string html_escape(std::string_view s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
 // JSON inside <script>: "</" must not appear (it would end the script element).
-std::string script_json(const json& j) {
-  std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
+std::string script_json(const std::string& s) {
   std::string o;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '<') o += "\\u003c";
@@ -171,7 +156,7 @@ Promise.all(drawn).then(() => {
   const out = PLOTS.map(p => {
     const gd = document.getElementById(p.id);
     const marks = gd.querySelectorAll(
-      ".scatterlayer path.js-line, .scatterlayer path.point, .barlayer path, .heatmaplayer image, .hm image");
+      ".scatterlayer path.js-line, .scatterlayer path.point, .barlayer path, .boxlayer path, .heatmaplayer image, .hm image");
     let nonempty = 0;
     for (const m of marks) if (m.tagName === "image" || (m.getAttribute("d") || "").length > 2) ++nonempty;
     return {id: p.id, marks: nonempty, shapes: (gd.layout.shapes || []).map(s => ({y0: s.y0, y1: s.y1})),
@@ -185,19 +170,10 @@ Promise.all(drawn).then(() => {
 )JS";
 
 std::string render(const Page& page, const std::string& plotly_js) {
-  std::string js = plotly_js;
-  // The library's text goes inside a <script> element: a literal "</script" in it would end it.
-  for (std::size_t p = js.find("</script"); p != std::string::npos; p = js.find("</script", p + 2)) js.replace(p, 2, "<\\/");
   json plots = json::array();
   for (const auto& p : page.plots) plots.push_back({{"id", p.id}, {"data", p.data}, {"layout", p.layout}});
-  return fmt::format(
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0}</title>\n"
-      "<style>body{{font-family:sans-serif;margin:2em}} table.summary th{{text-align:left;padding-right:2em}}"
-      " table.summary td{{text-align:right;padding-right:1em}} .plot{{width:100%}} .note{{color:#555}}"
-      " #plotted{{display:none}}</style>\n"
-      "<script>\n{1}\n</script>\n</head>\n<body>\n<h1>{0}</h1>\n{2}{3}"
-      "<script>\nconst PLOTS = {4};\n{5}</script>\n</body>\n</html>\n",
-      html_escape(page.title), js, page.intro, page.body, script_json(plots), page_script);
+  return report_page_html(page.title, page.intro, page.body, plots.dump(-1, ' ', false, json::error_handler_t::replace),
+                          plotly_js);
 }
 
 std::string table_row(const std::string& label, const std::string& value) {
@@ -742,6 +718,35 @@ void add_conjunction(const conjunction::Assessment& a, std::size_t id, Page& pag
 }
 
 }  // namespace
+
+std::string html_escape(std::string_view s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string report_page_html(const std::string& title, const std::string& intro_html, const std::string& body_html,
+                             const std::string& plots_json, const std::string& plotly_js) {
+  std::string js = plotly_js;
+  // The library's text goes inside a <script> element: a literal "</script" in it would end it.
+  for (std::size_t p = js.find("</script"); p != std::string::npos; p = js.find("</script", p + 2)) js.replace(p, 2, "<\\/");
+  return fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0}</title>\n"
+      "<style>body{{font-family:sans-serif;margin:2em}} table.summary th{{text-align:left;padding-right:2em}}"
+      " table.summary td{{text-align:right;padding-right:1em}} .plot{{width:100%}} .note{{color:#555}}"
+      " #plotted{{display:none}}</style>\n"
+      "<script>\n{1}\n</script>\n</head>\n<body>\n<h1>{0}</h1>\n{2}{3}"
+      "<script>\nconst PLOTS = {4};\n{5}</script>\n</body>\n</html>\n",
+      html_escape(title), js, intro_html, body_html, script_json(plots_json), page_script);
+}
 
 std::string report_html(const std::string& dir, const std::string& plotly_js, const ReportOptions& options) {
   const std::string summary_path = (std::filesystem::path(dir) / "summary.json").string();

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sk/conjunction/assess.hpp"
@@ -52,6 +53,14 @@ std::string read_plotly_js(const std::string& plotly_js_path = default_plotly_js
 // <results_directory>/report.html; returns its path.
 std::string write_report_with(const std::string& results_directory, const std::string& plotly_js,
                               const ReportOptions& options = {});
+
+// The page of a report built elsewhere (the campaign report, sk/campaign/report.hpp), drawn and
+// read back (#plotted) like the others: `plots_json` is a JSON array of {"id", "data", "layout"}
+// objects (plotly's), `body_html` holds a <div id="..." class="plot"> for each.
+std::string report_page_html(const std::string& title, const std::string& intro_html, const std::string& body_html,
+                             const std::string& plots_json, const std::string& plotly_js);
+// Text for HTML: & < > " escaped.
+std::string html_escape(std::string_view text);
 
 // Reads plotly.js from `plotly_js_path`, writes <results_directory>/report.html (atomically) and
 // returns its path.

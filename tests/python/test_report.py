@@ -106,7 +106,7 @@ def check_drawn(console, plots, expected_ids):
     assert sorted(plots) == sorted(expected_ids)
     for pid, p in plots.items():
         assert p["marks"] > 0, f"plot {pid} is empty"
-        assert all(len(t.get("x") or t.get("z") or []) > 0 for t in p["traces"]), f"plot {pid} has an empty trace"
+        assert all(len(t.get("x") or t.get("y") or t.get("z") or []) > 0 for t in p["traces"]), f"plot {pid} has an empty trace"
 
 
 def trace(plot, name):
@@ -336,3 +336,42 @@ def test_bad_cam_directory_names_file_line_and_column(cam_report, tmp_path, cli)
     (bad / "thrust.csv").unlink()
     r = subprocess.run([cli, "report", str(bad)], capture_output=True, text=True)
     assert r.returncode == 2 and "thrust.csv" in r.stderr
+
+
+@pytest.fixture(scope="module")
+def campaign_report(tmp_path_factory, cli, source_dir):
+    """`stationkeep campaign --report` of tests/cli/campaign/four.toml (2 slots × 2 runs of 28 days)."""
+    out = tmp_path_factory.mktemp("campaign") / "out"
+    r = run_cli(cli, "campaign", os.path.join(source_dir, "tests", "cli", "campaign", "four.toml"), "-o", out, "-q",
+                "--report")
+    assert f"report written to {out / 'report.html'}" in r.stdout
+    return out
+
+
+@needs_chromium
+def test_campaign_report_boxes_hold_the_database_runs(campaign_report, tmp_path, cli):
+    import sqlite3
+    console, plots = rendered(campaign_report / "report.html", tmp_path, screenshot=tmp_path / "campaign.png")
+    figures = ["dv_total_mps", "dv_ns_mps", "dv_ew_mps", "firings_total", "propellant_kg",
+               "max_abs_longitude_offset_deg", "max_abs_latitude_deg", "time_outside_box_s"]
+    check_drawn(console, plots, ["campaign-" + f for f in figures])
+    with sqlite3.connect(campaign_report / "campaign.sqlite") as db:
+        for f in figures:
+            by_case = {}
+            for p, v in db.execute(f"SELECT c.parameter_case, s.{f} FROM satellite_summary s "
+                                   "JOIN cases c ON c.case_index = s.case_index"):
+                by_case.setdefault(p, []).append(v)
+            longitude = dict(db.execute("SELECT parameter_case, value FROM parameters WHERE path = 'slot.longitude_deg'"))
+            plot = plots["campaign-" + f]
+            assert [t["type"] for t in plot["traces"]] == ["box"] * 4
+            for p, values in by_case.items():
+                assert len(values) == 2  # two Monte Carlo runs per parameter case
+                assert sorted(trace(plot, f"case {p}")["y"]) == sorted(values)
+                # The marginal box of this case's slot longitude pools the cases with that value.
+                pooled = sorted(v for q, vs in by_case.items() if longitude[q] == longitude[p] for v in vs)
+                assert sorted(trace(plot, f"slot.longitude_deg = {longitude[p]} (all)")["y"]) == pooled
+    # `stationkeep report DIR` of the campaign directory writes the same page.
+    first = (campaign_report / "report.html").read_text()
+    r = run_cli(cli, "report", campaign_report)
+    assert "report.html" in r.stdout
+    assert (campaign_report / "report.html").read_text() == first

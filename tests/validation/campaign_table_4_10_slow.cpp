@@ -59,7 +59,7 @@ Measured run_campaign(const Thesis& t) {
   for (std::uint64_t k = 0; k < c.cases(); ++k) all.push_back(k);
   {
     Store store(db.string(), Store::Mode::create, &c);
-    EXPECT_EQ(run_cases(c, all, store, {2, {}}), 0u);
+    EXPECT_EQ(run_cases(c, all, store, {2, {}, {}}), 0u);
   }
   const CampaignStatistics st = summarize(db.string());
   Measured m;
