@@ -10,6 +10,8 @@
 
 #include "common.hpp"
 #include "sk/core/constants.hpp"
+#include "sk/campaign/report.hpp"
+#include "sk/campaign/summarize.hpp"
 #include "sk/io/report.hpp"
 #include "sk/io/results.hpp"
 #include "sk/sim/closed_loop.hpp"
@@ -189,6 +191,46 @@ void bind_run(py::module_& m) {
       },
       py::arg("results_directory"), py::arg("plotly_js") = io::default_plotly_js_path, py::arg("safety_distance_km") = 5.0,
       "Writes report.html into a results directory of a run or a cam design (as `stationkeep report`) and returns "
+      "its path.");
+  m.def(
+      "campaign_statistics",
+      [](const std::string& database) {
+        const campaign::CampaignStatistics st = campaign::summarize(database);
+        py::list rows;
+        for (const auto& r : st.rows) {
+          py::dict d;
+          d["group"] = r.group;
+          d["satellite"] = r.satellite;
+          d["figure"] = r.figure;
+          d["count"] = r.count;
+          d["mean"] = r.mean;
+          d["std"] = r.std_dev;
+          d["min"] = r.min;
+          d["median"] = r.median;
+          d["p90"] = r.p90;
+          d["max"] = r.max;
+          d["values"] = r.values;
+          rows.append(d);
+        }
+        py::dict out;
+        out["name"] = st.name;
+        out["cases"] = st.cases;
+        out["finished"] = st.finished;
+        out["failed"] = st.failed;
+        out["rows"] = rows;
+        return out;
+      },
+      py::arg("database"),
+      "The statistics of a campaign database (as `stationkeep campaign summarize`): a dict with name, cases, "
+      "finished, failed and rows, one per group, satellite and figure (count, mean, std, min, median, p90, max and "
+      "the runs' values, ascending; percentiles of Hyndman and Fan 1996, definition 7).");
+  m.def(
+      "write_campaign_report",
+      [](const std::string& directory, const std::string& plotly_js) {
+        return campaign::write_campaign_report(directory, io::read_plotly_js(plotly_js));
+      },
+      py::arg("campaign_directory"), py::arg("plotly_js") = io::default_plotly_js_path,
+      "Writes report.html for the output directory of `stationkeep campaign` (the runs' distributions) and returns "
       "its path.");
   m.def(
       "run",

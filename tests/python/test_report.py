@@ -375,3 +375,26 @@ def test_campaign_report_boxes_hold_the_database_runs(campaign_report, tmp_path,
     r = run_cli(cli, "report", campaign_report)
     assert "report.html" in r.stdout
     assert (campaign_report / "report.html").read_text() == first
+
+
+def test_campaign_statistics_from_python_match_numpy(campaign_report):
+    """stationkeep.campaign_statistics: each parameter case's figures are the database's rows, with
+    NumPy's mean, sample standard deviation, median and 90th percentile (numpy.percentile's default is
+    Hyndman and Fan's definition 7, as ours)."""
+    import sqlite3
+    st = sk.campaign_statistics(str(campaign_report / "campaign.sqlite"))
+    assert (st["cases"], st["finished"], st["failed"]) == (4, 4, 0)
+    with sqlite3.connect(campaign_report / "campaign.sqlite") as db:
+        for row in st["rows"]:
+            if not row["group"].startswith("case "):
+                continue
+            p = int(row["group"].split(":")[0].split()[1])
+            v = np.array([x for (x,) in db.execute(
+                f"SELECT s.{row['figure']} FROM satellite_summary s JOIN cases c ON c.case_index = s.case_index "
+                "WHERE c.parameter_case = ?", (p,))], dtype=float)
+            assert sorted(v) == row["values"] and row["count"] == len(v) == 2
+            assert row["mean"] == pytest.approx(v.mean(), rel=1e-14, abs=1e-300)
+            assert row["std"] == pytest.approx(v.std(ddof=1), rel=1e-12, abs=1e-12)
+            assert row["median"] == pytest.approx(np.percentile(v, 50), rel=1e-14, abs=1e-300)
+            assert row["p90"] == pytest.approx(np.percentile(v, 90), rel=1e-14, abs=1e-300)
+            assert (row["min"], row["max"]) == (v.min(), v.max())
