@@ -167,9 +167,10 @@ MpiRun run_campaign_mpi(const Campaign& c, const std::string& database, bool res
       pending.pop_front();
       return true;
     };
-    // Rank 0's own worker thread (no MPI calls).
+    // Rank 0's own cases (no MPI calls): on a second thread while the workers run, and after them
+    // for cases re-issued once that thread had run out of work.
     std::exception_ptr fault;
-    std::thread local([&] {
+    auto run_local_cases = [&] {
       try {
         for (;;) {
           std::uint64_t k;
@@ -187,7 +188,8 @@ MpiRun run_campaign_mpi(const Campaign& c, const std::string& database, bool res
         const std::lock_guard<std::mutex> g(lock);
         fault = std::current_exception();
       }
-    });
+    };
+    std::thread local(run_local_cases);
     std::vector<RankState> ranks(static_cast<std::size_t>(out.ranks));
     for (auto& r : ranks) r.heard = start;
     int active = out.ranks - 1;  // worker ranks neither stopped nor lost
@@ -252,19 +254,7 @@ MpiRun run_campaign_mpi(const Campaign& c, const std::string& database, bool res
       }
     }
     local.join();
-    // Cases re-issued after the local thread had run out of work.
-    for (;;) {
-      std::uint64_t k;
-      {
-        const std::lock_guard<std::mutex> g(lock);
-        if (fault || !take(k)) break;
-      }
-      const CampaignCase cc = c.expand(k);
-      CaseOutcome o = run_case(c, cc, nullptr, keep_directory);
-      o.worker = "rank 0";
-      const std::lock_guard<std::mutex> g(lock);
-      record(cc, o);
-    }
+    run_local_cases();
     if (fault) std::rethrow_exception(fault);
     int lost = out.notes.empty() ? 0 : 1;
     for (std::size_t r = 1; r < ranks.size(); ++r)

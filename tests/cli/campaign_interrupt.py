@@ -5,6 +5,8 @@ others; the tables then equal those of the same campaign run without interruptio
 which hold wall and CPU times)."""
 import os, shutil, signal, sqlite3, subprocess, sys, time
 
+from campaign_tables import tables
+
 binary, campaign, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
@@ -41,11 +43,6 @@ if expected not in out:
     sys.exit(f"FAIL: --resume did not run only the missing cases ('{expected}' not in: {out})")
 
 
-def tables(path):
-    with sqlite3.connect(path) as c:
-        return {t: c.execute(f"SELECT * FROM {t} ORDER BY 1, 2, 3" if t not in ("campaign", "cases") else
-                             f"SELECT * FROM {t} ORDER BY 1").fetchall()
-                for t in ("campaign", "parameters", "cases", "satellite_summary", "burns", "cycles", "pairs")}
 
 
 a, b = tables(os.path.join(whole, "campaign.sqlite")), tables(db)

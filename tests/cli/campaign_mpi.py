@@ -3,6 +3,8 @@
 threaded run of the same campaign (timings aside), with cases run on both ranks."""
 import os, shutil, sqlite3, subprocess, sys
 
+from campaign_tables import tables
+
 mpirun, binary, campaign, work = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
@@ -15,13 +17,9 @@ if r.returncode != 0 or "on 2 MPI ranks" not in r.stdout:
     sys.exit("FAIL: the MPI campaign did not run on 2 ranks")
 
 
-def tables(path):
-    with sqlite3.connect(os.path.join(path, "campaign.sqlite")) as c:
-        return {t: c.execute(f"SELECT * FROM {t} ORDER BY 1, 2" if t != "campaign" else f"SELECT * FROM {t} ORDER BY 1")
-                .fetchall() for t in ("campaign", "parameters", "cases", "satellite_summary", "burns", "cycles", "pairs")}
 
 
-a, b = tables(threaded), tables(mpi)
+a, b = tables(os.path.join(threaded, "campaign.sqlite")), tables(os.path.join(mpi, "campaign.sqlite"))
 for t in a:
     if a[t] != b[t]:
         sys.exit(f"FAIL: table {t} differs between the threaded and the MPI campaign")

@@ -5,6 +5,8 @@ declares it lost, re-issues its case to the surviving ranks and finishes the cam
 the tables equal those of the threaded run of the same campaign (timings aside)."""
 import os, shutil, signal, sqlite3, subprocess, sys, time
 
+from campaign_tables import tables
+
 mpirun, binary, campaign, work = sys.argv[1:5]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
@@ -64,13 +66,9 @@ if "note: rank 2 stopped answering (nothing for 5 s); its case" not in out or "w
     sys.exit("FAIL: the coordinator did not report rank 2 lost and its case re-issued")
 
 
-def tables(path):
-    with sqlite3.connect(os.path.join(path, "campaign.sqlite")) as c:
-        return {t: c.execute(f"SELECT * FROM {t} ORDER BY 1, 2" if t != "campaign" else f"SELECT * FROM {t} ORDER BY 1")
-                .fetchall() for t in ("campaign", "parameters", "cases", "satellite_summary", "burns", "cycles", "pairs")}
 
 
-a, b = tables(threaded), tables(mpi)
+a, b = tables(os.path.join(threaded, "campaign.sqlite")), tables(os.path.join(mpi, "campaign.sqlite"))
 for t in a:
     if a[t] != b[t]:
         sys.exit(f"FAIL: table {t} differs between the threaded campaign and the MPI campaign that lost rank 2")
