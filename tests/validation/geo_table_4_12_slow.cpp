@@ -20,7 +20,7 @@
 // (residual σ, measured ≈ 0.01 m/s; floor 0.02 m/s, the thesis's SSA/SSB spreads of 0.05/0.06 m/s
 // being ≈ 1.5 σ) plus the documented model difference of the yearly secular inclination drift (our
 // north–south cost 0.1–0.27 % below the thesis's: up to 0.13 m/s, over cos 45° for the electric
-// layouts; docs/models.md, as in geo_table_4_10_slow.cpp). Measured at δ = 0: RHCREF −0.12,
+// layouts; docs/models.md, as in campaign_table_4_10_slow.cpp). Measured at δ = 0: RHCREF −0.12,
 // RHCA −0.07 m/s. Open: RHCB is 0.35 m/s (0.5 %) below the thesis, beyond that: the thesis has RHCB
 // 0.31 m/s above RHCA, we have them 0.02 apart — asserted only to lie between RHCA − 0.05 m/s and
 // the thesis. Firings: ours are 5 % below the thesis in all three cases (open; our run-to-run
