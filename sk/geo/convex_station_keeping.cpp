@@ -37,7 +37,12 @@ ConvexStationKeepingPlanner::ConvexStationKeepingPlanner(ConvexSettings settings
       schedule_(std::move(schedule)),
       schedule_epoch_(schedule_epoch),
       thrusters_(std::move(thrusters)),
-      slot_(std::move(slot)) {
+      slot_(std::move(slot)),
+      lp_([&] {
+        optim::LpSolverOptions options;
+        options.method = settings_.lp_method;
+        return options;
+      }()) {
   if (!slot_ || !slot_->frame || !slot_->tables || !slot_->luni_solar || !slot_->sun_gcrf)
     throw InternalError("convex planner: the slot planning environment is incomplete");
   if (schedule_.days.empty()) throw InputError("convex planner: the operations schedule is empty");

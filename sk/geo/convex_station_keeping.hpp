@@ -57,6 +57,10 @@ struct ConvexSettings {
   // of at the first node (which, with execution errors, feeds back into new violations:
   // docs/notes/geo.md).
   double window_weight = 0.1, target_weight = 1e3;
+  // The LP method of every plan (scenario key lp_method). The dual simplex (default) returns a
+  // vertex of the optimal face; barrier_no_crossover returns the interior point's solution, near
+  // the analytic centre of the face, as de Bruijn 2017's MOSEK does (docs/models.md, Table 4.10).
+  optim::LpSolverOptions::Method lp_method = optim::LpSolverOptions::Method::dual_simplex;
   double horizon = 86400.0;          // s, receding mode
   double replan_interval = 21600.0;  // s, receding mode
   // Split mode: the conventional targets (NS: mean i = 0 ns_target_delay after the NS day starts;

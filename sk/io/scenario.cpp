@@ -223,6 +223,17 @@ geo::ConvexSettings parse_convex(StrictTable t, const geo::ConventionalPlannerSe
   c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 32, 1024));
   c.window_weight = t.bounded("window_weight", 0.1, 0.0, 1e9, true);
   c.target_weight = t.bounded("target_weight", 1e3, 0.0, 1e9, true);
+  // fidelity (issue #20): the LP method of the plans; barrier_no_crossover is the interior point
+  // of de Bruijn 2017's MOSEK (docs/models.md, "Final |ΔL| window").
+  {
+    using Method = optim::LpSolverOptions::Method;
+    const std::string m = t.choice("lp_method", "dual_simplex",
+                                   {"dual_simplex", "primal_simplex", "barrier", "barrier_no_crossover"});
+    c.lp_method = m == "dual_simplex"     ? Method::dual_simplex
+                  : m == "primal_simplex" ? Method::primal_simplex
+                  : m == "barrier"        ? Method::barrier
+                                          : Method::barrier_no_crossover;
+  }
   c.horizon = t.bounded("horizon_days", 1.0, 0.0, 400.0, true) * day;
   // At least one minute between plans (check_scenario also bounds the number of plans).
   c.replan_interval = t.bounded("replan_hours", 6.0, 1.0 / 60.0, 9600.0) * 3600.0;

@@ -301,16 +301,21 @@ void configure(ClpSimplex& model, const LpSolverOptions& options) {
   if (options.max_seconds > 0.0) model.setMaximumSeconds(options.max_seconds);
 }
 
-// Cold solve from CLP's slack basis (or through presolve / the barrier with crossover).
+bool is_barrier(LpSolverOptions::Method method) {
+  return method == LpSolverOptions::Method::barrier || method == LpSolverOptions::Method::barrier_no_crossover;
+}
+
+// Cold solve from CLP's slack basis (or through presolve / the barrier with or without crossover).
 void solve_cold(ClpSimplex& model, const LpSolverOptions& options) {
   using Method = LpSolverOptions::Method;
-  if (options.method == Method::barrier || options.presolve) {
+  if (is_barrier(options.method) || options.presolve) {
     ClpSolve how;
     how.setPresolveType(options.presolve ? ClpSolve::presolveOn : ClpSolve::presolveOff);
     switch (options.method) {
       case Method::dual_simplex: how.setSolveType(ClpSolve::useDual); break;
       case Method::primal_simplex: how.setSolveType(ClpSolve::usePrimal); break;
       case Method::barrier: how.setSolveType(ClpSolve::useBarrier); break;
+      case Method::barrier_no_crossover: how.setSolveType(ClpSolve::useBarrierNoCross); break;
     }
     model.initialSolve(how);
     return;
@@ -377,7 +382,9 @@ LpSolution LpSolver::solve(const LinearProgram& program) {
 
   const bool shape_matches = basis_ && basis_->rows == program.rows() &&
                              basis_->columns == program.variables();
-  const bool try_warm = options_.warm_start && shape_matches;
+  // An interior point has no basis to start from or to keep.
+  const bool interior = options_.method == LpSolverOptions::Method::barrier_no_crossover;
+  const bool try_warm = options_.warm_start && shape_matches && !interior;
 
   LpSolution solution;
   if (try_warm) {
@@ -404,7 +411,7 @@ LpSolution LpSolver::solve(const LinearProgram& program) {
   const int warm_iterations = try_warm ? solution.iterations : 0;
   solution = extract(model);
   solution.iterations += warm_iterations;
-  if (solution.status == LpStatus::optimal && model.statusArray() != nullptr) {
+  if (solution.status == LpStatus::optimal && model.statusArray() != nullptr && !interior) {
     if (!basis_) basis_ = std::make_unique<Basis>();
     basis_->rows = program.rows();
     basis_->columns = program.variables();

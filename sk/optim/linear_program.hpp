@@ -69,7 +69,12 @@ struct LpSolution {
 };
 
 struct LpSolverOptions {
-  enum class Method { dual_simplex, primal_simplex, barrier };
+  // dual_simplex, primal_simplex: a vertex (basic) optimum. barrier: CLP's primal–dual interior
+  // point followed by crossover to a vertex. barrier_no_crossover: the interior point's own
+  // solution (ClpSolve::useBarrierNoCross): when the optimal face is not a single vertex, a point
+  // near the analytic centre of that face (the limit of the central path), which is what an
+  // interior-point solver such as MOSEK returns; it has no basis, so it is never warm started.
+  enum class Method { dual_simplex, primal_simplex, barrier, barrier_no_crossover };
   Method method = Method::dual_simplex;
   double primal_tolerance = 1e-9;
   double dual_tolerance = 1e-9;
