@@ -132,6 +132,9 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
     print("  this map, Meeus Sun/Moon", meeus.max_abs_osculating_to_mean());
   }
   // Diagnostic: ΔL̇ = Δn − 2 u_r/(n a) (eq. 2.11); which of the two feeds the ΔL maximum.
+  // Hypothesis (issue #20): Kamel's g1 combines the two parts of eq. (2.11) with another sign or
+  // weight. The largest ΔL any relative sign can give is the sum of the two parts' maxima.
+  double dl_part[2] = {0.0, 0.0};
   for (const int keep : {0, 1}) {
     geo::SlotCentreForces f = geo::slot_centre_forces(year.dynamics(true, true), year.frame);
     const auto full = f.third_body_rtn;
@@ -141,9 +144,12 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
       return u;
     };
     const geo::SlotCentreTables part(f, year.begin, year.end);
-    print(keep == 0 ? "  Sun + Moon, u_r only" : "  Sun + Moon, u_t only",
-          max_abs(part, &geo::SlotCentreTables::osculating_to_mean_third_body));
+    const Vec6d m = max_abs(part, &geo::SlotCentreTables::osculating_to_mean_third_body);
+    print(keep == 0 ? "  Sun + Moon, u_r only" : "  Sun + Moon, u_t only", m);
+    dl_part[keep] = m(5);
   }
+  std::printf("  dL: u_r part %.4f + u_t part %.4f = %.4f mrad at most (table 0.23)\n", dl_part[0] * 1e3,
+              dl_part[1] * 1e3, (dl_part[0] + dl_part[1]) * 1e3);
 
   // What is asserted, element by element (table: 4.8 nrad/s, 0.12e-3, 0.12e-3, 0.53, 0.49, 0.23 mrad;
   // printed to two digits, so ±0.05 nrad/s, ±0.005e-3, ±0.005 mrad of rounding):
@@ -160,7 +166,7 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
   //   within [P2-only, full] (± rounding), and our full map not more than 10 % above it.
   // * ΔL: 15 % below the table, open (docs/models.md lists the hypotheses tested: fit span 364–366 d
   //   and start, polynomial degree 7–10 and basis, one-month averaging of eq. 2.39, Meeus Sun/Moon,
-  //   quadrupole only — none reaches 0.23). Asserted below the table by at most the measured
+  //   quadrupole only, another sign of the Δn part — none reaches 0.23). Asserted below the table by at most the measured
   //   0.035 mrad plus rounding, so that a change either way is seen.
   const char* names[6] = {"dn", "ex", "ey", "ix", "iy", "dL"};
   for (int e : {3, 4}) EXPECT_NEAR(max(e), table(e), 0.02e-3) << names[e];
@@ -169,6 +175,9 @@ TEST(GeoTable22, YearlyMaximaOfTheOsculatingToMeanMap) {
   EXPECT_LE(dn_p2, table(0) + 0.05e-9);
   EXPECT_GE(max(0), table(0) - 0.05e-9);
   EXPECT_LE(max(0), 1.10 * table(0));
+  //   The sign hypothesis is refuted: the two parts of eq. (2.11) (u_r 0.168, u_t via Δn 0.036
+  //   mrad) add to at most 0.204 mrad, below the table by more than its rounding.
+  EXPECT_LT(dl_part[0] + dl_part[1], table(5) - 0.005e-3);
   EXPECT_LT(max(5), table(5) + 0.005e-3);
   EXPECT_GT(max(5), table(5) - 0.040e-3);
 }
