@@ -81,6 +81,7 @@ struct SatelliteLoop {
   };
   std::vector<Avoidance> avoidances;
   std::optional<Epoch> last_screening;  // planning epoch of the last screening of the plan
+  std::optional<detail::FleetMember> screened;  // screen3d (issue #17 item 4): the plan last screened
   const geo::Slot* slot = nullptr;
 };
 
@@ -290,6 +291,9 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
                                : sat.orbit_determination.covariance_rtn;
   std::vector<ConjunctionRecord> records =
       detail::screen_prediction(cs, sat.name, sat.object_id, now, prediction, context.estimated_state, covariance);
+  // screen3d (issue #17 item 4): what the fleet-pair screening of this epoch sees (re-predicted
+  // below when an avoidance is merged).
+  l.screened = detail::FleetMember{sat.name, sat.object_id, now, prediction, context.estimated_state, covariance};
   for (ConjunctionRecord& r : records) {
     if (!r.above_threshold) {
       res.conjunctions.push_back(std::move(r));
@@ -400,14 +404,45 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
     r.predicted_miss_after = miss_after;
     l.avoidances.push_back({now, d.start, d.end, r.approach.tca, r.object.name, r.object.id, d.burns});
     res.conjunctions.push_back(std::move(r));
+    if (cs.fleet_screening_distance > 0.0) l.screened->prediction = predict(plan.burns);  // screen3d
   }
 }
+
+// screen3d (issue #17 item 4) — begin: after every satellite due at `now` has planned, each pair of
+// which at least one was screened now is screened against each other over the look-ahead
+// (detail::screen_fleet_pair), each from its last screened plan. Above the threshold the conjunction
+// is reported (a warning of both satellites), not avoided: the fleet's separation is the
+// collocation design's and its planners' job (de Bruijn 2017 ch. 5), and a CAM burn of one member
+// would be designed against the other's plan of that day, which its own next plan changes.
+void screen_fleet(const Scenario& scenario, const std::vector<SatelliteLoop>& loop, const Epoch& now, RunResults& out) {
+  const ConjunctionSettings& cs = *scenario.conjunctions;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    for (std::size_t j = i + 1; j < loop.size(); ++j) {
+      const auto& a = loop[i].screened;
+      const auto& b = loop[j].screened;
+      if (!a || !b || (std::abs(a->epoch - now) > 1e-6 && std::abs(b->epoch - now) > 1e-6)) continue;
+      for (ConjunctionRecord& r : detail::screen_fleet_pair(cs, now, *a, static_cast<int>(j), *b)) {
+        if (r.above_threshold) {
+          const std::string what = fmt::format(
+              "fleet conjunction of {} and {} at {} UTC: Pc {:.3g} (hall3d) above the threshold {:.3g}, miss {:.0f} m "
+              "(screened {} UTC); reported, no avoidance manoeuvre designed for fleet pairs",
+              r.satellite, r.object.name, r.approach.tca.to_iso(TimeScale::UTC, 3), r.pc, cs.pc_threshold,
+              r.approach.miss_distance_m, now.to_iso(TimeScale::UTC, 0));
+          out.satellites[i].warnings.push_back(what);
+          out.satellites[j].warnings.push_back(what);
+        }
+        out.satellites[i].conjunctions.push_back(std::move(r));
+      }
+    }
+}
+// screen3d — end
 
 // The truth's closest approach for every assessed conjunction whose TCA fell in the last advance.
 void truth_misses(const ConjunctionSettings& cs, const SatelliteLoop& l, const propagate::SampledState& start,
                   const Epoch& from, const Epoch& until, SatelliteResults& res) {
   constexpr double window = 300.0;
   for (ConjunctionRecord& r : res.conjunctions) {
+    if (r.fleet_satellite >= 0) continue;  // screen3d: a fleet pair has no catalogue trajectory
     if (!(r.approach.tca > from && r.approach.tca <= until) || !std::isnan(r.truth_miss_distance)) continue;
     // The latest exact truth state at or before the search window.
     propagate::SampledState begin = start;
@@ -595,6 +630,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
         l.prediction = l.predictor->predict(t, context.estimated_state, context.mass, until, plan.burns);
       }
     }
+    if (scenario.conjunctions && scenario.conjunctions->fleet_screening_distance > 0.0) screen_fleet(scenario, loop, t, out);  // screen3d
     Epoch until = out.end;
     for (const auto& l : loop)
       if (l.planner && l.next_plan < until) until = l.next_plan;

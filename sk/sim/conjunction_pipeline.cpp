@@ -5,6 +5,7 @@
 
 #include "sk/conjunction/encounter.hpp"
 #include "sk/conjunction/probability2d.hpp"
+#include "sk/conjunction/probability_hall3d.hpp"  // screen3d
 #include "sk/conjunction/two_body.hpp"
 #include "sk/core/error.hpp"
 #include "sk/optim/golden_section.hpp"
@@ -39,6 +40,13 @@ Mat6d rtn_block(const Vec6d& state) {
   j.topLeftCorner<3, 3>() = r;
   j.bottomRightCorner<3, 3>() = r;
   return j;
+}
+
+// screen3d: an RTN covariance about `state` in the inertial axes.
+Mat6d fleet_inertial_covariance(const Mat6d& rtn, const Vec6d& state) {
+  const Mat6d j = rtn_block(state);
+  const Mat6d c = j.transpose() * rtn * j;
+  return 0.5 * (c + c.transpose());
 }
 
 }  // namespace
@@ -166,6 +174,69 @@ std::vector<ConjunctionRecord> screen_prediction(const ConjunctionSettings& sett
   });
   return out;
 }
+
+// screen3d (issue #17 item 4) — begin
+std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& settings, const Epoch& epoch,
+                                                 const FleetMember& a, int index_b, const FleetMember& b) {
+  std::vector<ConjunctionRecord> out;
+  if (!(settings.fleet_screening_distance > 0.0) || !a.prediction || !b.prediction) return out;
+  conjunction::ScreeningObject primary{a.name, a.id, std::make_shared<PredictionTrajectory>(a.prediction)};
+  conjunction::ScreeningObject secondary{b.name, b.id, std::make_shared<PredictionTrajectory>(b.prediction)};
+  conjunction::ScreeningOptions options;
+  options.start = std::max({epoch, a.prediction->begin(), b.prediction->begin()});
+  options.end = std::min({epoch + settings.look_ahead, a.prediction->end(), b.prediction->end()});
+  options.volume.shape = conjunction::VolumeShape::ellipsoid;
+  options.volume.radial_m = options.volume.in_track_m = options.volume.cross_track_m = settings.fleet_screening_distance;
+  options.coarse_step_s = settings.coarse_step;
+  options.fine_step_s = settings.fine_step;
+  if (!(options.end - options.start > settings.fine_step)) return out;
+  const conjunction::ScreeningResult result = conjunction::screen(primary, {secondary}, options);
+  for (const conjunction::CloseApproach& e : result.events) {
+    ConjunctionRecord r;
+    r.screened = epoch;
+    r.approach = e;
+    r.approach.secondary = 0;
+    r.satellite = a.name;
+    r.satellite_id = a.id;
+    r.object = {b.name, b.id, nullptr};
+    r.object_source = "fleet";
+    r.fleet_satellite = index_b;
+    auto covariance = [](const FleetMember& m, const Vec6d& state, const Epoch& tca) {
+      conjunction::ObjectCovariance c;
+      c.rtn = propagate_covariance_rtn(m.covariance_rtn, m.estimate, m.epoch, state, tca);
+      c.method = "CALCULATED";
+      c.comment = "orbit-determination covariance of " + m.epoch.to_iso(TimeScale::UTC, 0) +
+                  " UTC propagated to TCA by the two-body state-transition matrix";
+      return c;
+    };
+    r.satellite_covariance = covariance(a, e.primary_state, e.tca);
+    r.object_covariance = covariance(b, e.secondary_state, e.tca);
+    r.screening = options;
+    r.hard_body_radius = settings.hard_body_radius;
+    r.method = "hall3d";
+    conjunction::ConjunctionGeometry g;
+    g.r_primary = e.primary_state.head<3>();
+    g.v_primary = e.primary_state.tail<3>();
+    g.r_secondary = e.secondary_state.head<3>();
+    g.v_secondary = e.secondary_state.tail<3>();
+    g.covariance_primary_rtn = r.satellite_covariance.rtn.topLeftCorner<3, 3>();
+    g.covariance_secondary_rtn = r.object_covariance.rtn.topLeftCorner<3, 3>();
+    g.hard_body_radius = settings.hard_body_radius;
+    r.mahalanobis_sq = conjunction::mahalanobis_sq(conjunction::project_encounter(g).encounter);
+    const conjunction::ObjectState pa{e.primary_state, fleet_inertial_covariance(r.satellite_covariance.rtn, e.primary_state)};
+    const conjunction::ObjectState pb{e.secondary_state, fleet_inertial_covariance(r.object_covariance.rtn, e.secondary_state)};
+    const conjunction::Hall3dResult h = conjunction::pc_hall_3d(pa, pb, settings.hard_body_radius);
+    if (!std::isfinite(h.nc)) throw NumericalError("fleet screening: the Hall 3D-Nc of " + a.name + " and " + b.name + " is not finite");
+    r.pc = std::clamp(h.nc, 0.0, 1.0);
+    r.above_threshold = r.pc > settings.pc_threshold;
+    r.action = r.above_threshold ? "above threshold: fleet pair, reported; no avoidance designed" : "none";
+    if (h.span_limited_by_period) r.action += " (hall3d: the rate had not decayed within half an orbital period)";
+    if (!h.converged) r.action += " (hall3d: the quadrature did not reach its tolerance)";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+// screen3d — end
 
 }  // namespace sk::sim::detail
 

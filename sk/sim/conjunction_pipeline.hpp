@@ -68,6 +68,30 @@ std::vector<ConjunctionRecord> screen_prediction(const ConjunctionSettings& sett
                                                  std::shared_ptr<const maneuver::TrajectoryPrediction> prediction,
                                                  const Vec6d& estimate, const Mat6d& covariance_rtn);
 
+// screen3d (issue #17 item 4) — begin: fleet members screened against each other.
+// A satellite of the fleet as its last screening saw it: the prediction screened then (estimate,
+// planned burns and pending avoidances, planning force model), the estimate and its covariance.
+struct FleetMember {
+  std::string name, id;
+  Epoch epoch;  // its last screening (planning epoch)
+  std::shared_ptr<const maneuver::TrajectoryPrediction> prediction;
+  Vec6d estimate = Vec6d::Zero();
+  Mat6d covariance_rtn = Mat6d::Zero();  // at `epoch`
+};
+
+// The pair (a, b) over [epoch, epoch + look_ahead] (clipped to both predictions): the catalogue
+// screening (sk/conjunction/screening: its conservative time sieve and TCA by root finding on the
+// range rate) with a sphere of settings.fleet_screening_distance as the volume — the prefilter that
+// keeps a collocated pair, which sits inside the catalogue volume most of the time, from being
+// assessed at every close pass of its separation design — then each approach inside it assessed by
+// Hall's 3D-Nc method (Hall 2021; sk/conjunction/probability_hall3d) with both satellites'
+// orbit-determination covariances propagated to TCA (propagate_covariance_rtn). Records are a's,
+// with b as the object (object_source "fleet", fleet_satellite = index_b, method "hall3d"), and
+// pc = min(Nc, 1).
+std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& settings, const Epoch& epoch,
+                                                 const FleetMember& a, int index_b, const FleetMember& b);
+// screen3d — end
+
 }  // namespace sk::sim::detail
 
 namespace sk::sim::detail {

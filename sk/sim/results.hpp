@@ -107,6 +107,9 @@ struct ConjunctionRecord {
   // when the run ended before it or the object's trajectory does not reach it).
   double truth_miss_distance = std::numeric_limits<double>::quiet_NaN();
   Epoch truth_tca;
+  // screen3d (issue #17 item 4): the other satellite's index for a fleet pair (object_source
+  // "fleet"), -1 for a catalogue object.
+  int fleet_satellite = -1;
 };
 
 struct SatelliteResults {

@@ -86,6 +86,38 @@ TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
                  "conjunctions.catalogue", "catalogue = [3]", "");
 }
 
+// screen3d (issue #17 item 4): the fleet-pair screening distance, on examples/geo-fleet-2.toml with a
+// [conjunctions] section that screens the fleet only; exact messages.
+TEST(HostileConjunctionScenario, BadFleetScreeningDistancesAreRefusedWithTheirKey) {
+  const std::string fleet = hostile::example_text("geo-fleet-2.toml");
+  auto with = [&](const std::string& value) {
+    return fleet + "\n[conjunctions]\ncatalogue = []\nfleet_screening_distance_m = " + value + "\n";
+  };
+  const sim::Scenario ok = io::parse_scenario(with("2000"), "fleet.toml", examples);
+  ASSERT_TRUE(ok.conjunctions.has_value());
+  EXPECT_DOUBLE_EQ(ok.conjunctions->fleet_screening_distance, 2000.0);
+  EXPECT_TRUE(ok.conjunctions->catalogue.empty());
+  const std::string key = "conjunctions.fleet_screening_distance_m", needle = "fleet_screening_distance_m";
+  auto refused = [&](const std::string& value, const std::string& message) {
+    hostile::expect_scenario_refused(with(value), key, needle, message, examples, hostile::MessageCheck::exact);
+  };
+  refused("\"far\"", "must be a number");
+  refused("[1, 2]", "must be a number");
+  refused("true", "must be a number");
+  refused("nan", "must be a finite number");
+  refused("inf", "must be a finite number");
+  refused("-5", "value -5 outside [0, 1e+06]");
+  refused("1e7", "value 1e+07 outside [0, 1e+06]");
+  refused("0.5", "must be 0 (no fleet screening) or at least 1 m");
+  // Without it (or at 0) the catalogue is needed again.
+  hostile::expect_scenario_refused(with("0"), "conjunctions.catalogue", "catalogue = []",
+                                   "no catalogue file: give one or more TLE, OMM or OEM files", examples,
+                                   hostile::MessageCheck::exact);
+  // One satellite is no fleet.
+  expect_refused(edited("method = \"foster\" ", "method = \"foster\"\nfleet_screening_distance_m = 2000 "), key,
+                 needle, "needs a fleet: the scenario has one satellite");
+}
+
 TEST(HostileConjunctionScenario, BadCatalogueFilesNameThemselves) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "sk-hostile-conjunctions";
   std::filesystem::create_directories(dir);
