@@ -16,10 +16,13 @@ namespace {
 using constants::pi;
 constexpr double inv_sqrt_2pi = 0.39894228040143267794;
 
-// E[(−X)⁺] for X ~ N(μ, σ²).
+// E[(−X)⁺] for X ~ N(μ, σ²). Beyond |z| = 38 both exp(−z²/2) and erfc(|z|/√2) are below 1e-313
+// (subnormal): the limits are returned at once instead of through libm's slow underflow path.
 double expected_inflow(double mu, double sigma) {
   if (sigma <= 1e-14 * std::abs(mu)) return mu < 0.0 ? -mu : 0.0;
   const double z = mu / sigma;
+  if (z > 38.0) return 0.0;
+  if (z < -38.0) return -mu;
   return sigma * inv_sqrt_2pi * std::exp(-0.5 * z * z) - mu * 0.5 * std::erfc(z / std::sqrt(2.0));
 }
 
@@ -59,6 +62,11 @@ SphereRule make_sphere_rule(int polar_nodes, int azimuth_nodes) {
       r.cos_theta.push_back(0.5 * (x[i] + 1.0) * (hemi == 0 ? -1.0 : 1.0));
       r.weight.push_back(0.5 * w[i] * 2.0 * pi / azimuth_nodes);
     }
+  }
+  for (int j = 0; j < azimuth_nodes; ++j) {
+    const double ph = 2.0 * pi * j / azimuth_nodes;
+    r.cos_phi.push_back(std::cos(ph));
+    r.sin_phi.push_back(std::sin(ph));
   }
   return r;
 }
@@ -140,11 +148,9 @@ double sphere_fixed(const SphereIntegrand& f, const SphereRule& rule) {
   for (std::size_t i = 0; i < rule.cos_theta.size(); ++i) {
     const double c = rule.cos_theta[i];
     const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+    const Vec3d axial = c * e3, e1s = s * e1, e2s = s * e2;
     double ring = 0.0;
-    for (int j = 0; j < na; ++j) {
-      const double ph = 2.0 * pi * j / na;
-      ring += f(c * e3 + s * (std::cos(ph) * e1 + std::sin(ph) * e2));
-    }
+    for (int j = 0; j < na; ++j) ring += f(axial + (rule.cos_phi[j] * e1s + rule.sin_phi[j] * e2s));
     rate += rule.weight[i] * ring;
   }
   return rate;

@@ -26,6 +26,7 @@ struct SphereRule {
   int polar_nodes = 16;
   int azimuth_nodes = 32;
   std::vector<double> cos_theta, weight;  // both hemispheres, weights include 2π/azimuth_nodes
+  std::vector<double> cos_phi, sin_phi;   // of the azimuths 2πj/azimuth_nodes (not recomputed per rate)
 };
 SphereRule make_sphere_rule(int polar_nodes, int azimuth_nodes);
 

@@ -31,24 +31,28 @@ Vec3d gravity(const Vec3d& r) {
 struct RangeRate {
   double f, df, distance;
 };
-RangeRate range_rate(const Vec6d& xp, const Vec6d& xs, double t) {
-  const Vec6d a = propagate_two_body(xp, t), b = propagate_two_body(xs, t);
+RangeRate range_rate(TwoBodyFlow& xp, TwoBodyFlow& xs, double t) {
+  const Vec6d a = xp.at(t), b = xs.at(t);
   const Vec3d dr = a.head<3>() - b.head<3>(), dv = a.tail<3>() - b.tail<3>();
   const Vec3d da = gravity(a.head<3>()) - gravity(b.head<3>());
   return {dr.dot(dv), dv.squaredNorm() + dr.dot(da), dr.norm()};
 }
 
-// Closest approach distance of a sampled pair over [t0, t1], segment by segment.
-double closest_approach(const Vec6d& xp, const Vec6d& xs, double t0, double t1, double max_segment) {
+// Closest approach distance of a sampled pair over [t0, t1], segment by segment; returns as soon as
+// a distance below `hit` is seen (the sample is a hit whatever the minimum is), so the value is the
+// minimum only when it is at least `hit`.
+double closest_approach(const Vec6d& xp0, const Vec6d& xs0, double t0, double t1, double max_segment, double hit) {
+  TwoBodyFlow xp(xp0), xs(xs0);
   const int segments = std::max(1, static_cast<int>(std::ceil((t1 - t0) / max_segment)));
   const double h = (t1 - t0) / segments;
   // A first guess from straight-line motion at TCA, used in the segment that contains it.
-  const Vec3d dr0 = xp.head<3>() - xs.head<3>(), dv0 = xp.tail<3>() - xs.tail<3>();
+  const Vec3d dr0 = xp0.head<3>() - xs0.head<3>(), dv0 = xp0.tail<3>() - xs0.tail<3>();
   const double t_line = -dr0.dot(dv0) / dv0.squaredNorm();
   double best = std::numeric_limits<double>::infinity();
   RangeRate left = range_rate(xp, xs, t0);
   best = std::min(best, left.distance);
   for (int k = 0; k < segments; ++k) {
+    if (best < hit) return best;
     const double a = t0 + h * k, b = k + 1 == segments ? t1 : t0 + h * (k + 1);
     const RangeRate right = range_rate(xp, xs, b);
     best = std::min(best, right.distance);
@@ -59,6 +63,7 @@ double closest_approach(const Vec6d& xp, const Vec6d& xs, double t0, double t1, 
       for (int iter = 0; iter < 60; ++iter) {
         const RangeRate r = range_rate(xp, xs, t);
         best = std::min(best, r.distance);
+        if (best < hit) return best;
         if (r.f < 0.0) lo = t; else hi = t;
         double next = r.df > 0.0 ? t - r.f / r.df : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -150,7 +155,7 @@ SdmcResult pc_sdmc(const ObjectState& primary, const ObjectState& secondary, dou
         const double l = a_vec.dot(xp.head<3>() - xs.head<3>() - dr) - 0.5 * shift_m2;
         w = l > 700.0 ? 0.0 : 2.0 / (1.0 + std::exp(l));
       }
-      if (closest_approach(xp, xs, out.start_s, out.end_s, max_segment) < r) {
+      if (closest_approach(xp, xs, out.start_s, out.end_s, max_segment, r) < r) {
         ++sums.hits;
         sums.w += w;
         sums.w2 += w * w;

@@ -63,4 +63,55 @@ Vec6d propagate_two_body(const Vec6d& state, double dt, double mu) {
   return out;
 }
 
+TwoBodyFlow::TwoBodyFlow(const Vec6d& state, double mu)
+    : r0_(state.head<3>()), v0_(state.tail<3>()), mu_(mu) {
+  r0n_ = r0_.norm();
+  sqrt_mu_ = std::sqrt(mu_);
+  vr0_ = r0_.dot(v0_) / r0n_;
+  alpha_ = 2.0 / r0n_ - v0_.squaredNorm() / mu_;
+}
+
+Vec6d TwoBodyFlow::at(double dt) {
+  if (dt == 0.0) {
+    Vec6d out;
+    out << r0_, v0_;
+    return out;
+  }
+  double chi;
+  if (has_last_) {
+    chi = last_chi_ + sqrt_mu_ * (dt - last_dt_) / last_r_;
+  } else {
+    chi = sqrt_mu_ * std::abs(alpha_) * dt;
+    if (alpha_ <= 0.0 || std::abs(chi) < 1e-300) chi = sqrt_mu_ * dt / r0n_;
+  }
+  // The Stumpff values of the last iterate are kept: its step is below 1e-14·χ, which moves C and S
+  // by a relative 1e-14·z (below 1e-13 m at GEO).
+  double c = 0.5, s = 1.0 / 6.0;
+  for (int iter = 0; iter < 60; ++iter) {
+    const double z = alpha_ * chi * chi;
+    stumpff(z, c, s);
+    const double f = r0n_ * vr0_ / sqrt_mu_ * chi * chi * c + (1.0 - alpha_ * r0n_) * chi * chi * chi * s +
+                     r0n_ * chi - sqrt_mu_ * dt;
+    const double df = r0n_ * vr0_ / sqrt_mu_ * chi * (1.0 - z * s) + (1.0 - alpha_ * r0n_) * chi * chi * c + r0n_;
+    const double step = f / df;
+    chi -= step;
+    if (std::abs(step) <= 1e-14 * std::abs(chi)) break;
+    if (iter == 59) throw NumericalError("two-body propagation: Kepler iteration did not converge");
+  }
+  const double f = 1.0 - chi * chi / r0n_ * c;
+  const double g = dt - chi * chi * chi * s / sqrt_mu_;
+  const Vec3d r = f * r0_ + g * v0_;
+  const double rn = r.norm();
+  const double fdot = sqrt_mu_ / (rn * r0n_) * (alpha_ * chi * chi * chi * s - chi);
+  const double gdot = 1.0 - chi * chi / rn * c;
+  has_last_ = true;
+  last_dt_ = dt;
+  last_chi_ = chi;
+  last_r_ = rn;
+  Vec6d out;
+  out.head<3>() = r;
+  out.tail<3>() = fdot * r0_ + gdot * v0_;
+  return out;
+}
+
 }  // namespace sk::conjunction
