@@ -121,6 +121,15 @@ void BM_Coppola3D_Event1(benchmark::State& state) {
 }
 BENCHMARK(BM_Coppola3D_Event1)->Unit(benchmark::kMillisecond);
 
+// screen3d (issue #17): Coppola 3D on event 1 with the largest accepted hard-body radius, 10 km.
+void BM_Coppola3D_Event1_Hbr10km(benchmark::State& state) {
+  const auto& g = events().front();
+  const ObjectState p = object(g.r_primary, g.v_primary, g.covariance_primary_rtn);
+  const ObjectState s = object(g.r_secondary, g.v_secondary, g.covariance_secondary_rtn);
+  for (auto _ : state) benchmark::DoNotOptimize(pc_coppola_3d(p, s, 10000.0));
+}
+BENCHMARK(BM_Coppola3D_Event1_Hbr10km)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // The data.dat event on which the old Coppola panel rule asked for the most panels,
 // (16σ_c + 4R)/min(σ_c, R) (σ_c the along-track σ conditioned on the cross-track coordinates).
 std::size_t slowest_coppola_event() {
