@@ -10,9 +10,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "sk/core/constants.hpp"
+#include "sk/core/error.hpp"
 #include "sk/da/map.hpp"
 #include "sk/geo/da_c_law.hpp"
 #include "sk/geo/da_eop_map.hpp"
@@ -148,22 +150,22 @@ void SeedDerivativeByThirdBodyDegree(benchmark::State& state) {
   }
 }
 
-// Carcano 2022 Table 3.4: the year of arcs (the cost of the arcs, the targets given: the thesis's
-// 24.1 s shooting, 28.9 s order 2, 12.2 s DA + STM in Python). The targets are designed once (Alg.
-// 3.1 with a 1-day bisection resolution, to keep the setup short; the arcs' cost does not depend
-// on it); each iteration flies the 13 cycles from where the previous arc ended. Arg 0 = shooting,
-// 1 = order-2 map rebuilt per cycle, 2 = DA + STM with the autonomous order-4 map prebuilt
-// (AutonomousMapBuild times that map alone), 3 = order-1 map.
+// Carcano 2022 Tables 3.4/3.5: the year of arcs flown by each method (the thesis's Python: 24.1 s
+// shooting, 28.9 s order 2, 12.2 s DA + STM; issue #13's targets on one core: DA + STM < 0.5 s,
+// shooting < 2 s). The setup is that of tests/validation/da_table_3_5_slow.cpp: the thesis's model,
+// the targets designed once by Alg. 3.1 (bisection of the drift to 10 minutes; not timed, the same
+// for every method), 3000 kg; each iteration flies the free drift of every cycle (RKF7(8), 1-hour
+// steps) from where the previous arc actually ended and then the cycle's 1-day arc to the next
+// target. Arg 0 = shooting, 1 = order-2 map rebuilt per cycle about x_n, 2 = DA + STM (the
+// autonomous order-4 map built once per year inside the timed loop, Alg. 3.2), 3 = order-1 map.
 struct YearCase {
   SeedModel model = make_seed_model(SeedModelParameters{}, Epoch::from_calendar(2023, 1, 1));
   SeedBox box;
   std::vector<CycleTarget> cycles;
   Vec6d nominal;
   YearCase() {
-    TargetSettings s;
-    s.resolution = 86400.0;
     cycles = design_cycles(model, box, 0.0, 365.0 * 86400.0 / model.time_unit(), 86400.0,
-                           analytic_target(model, box, 1.0), s);
+                           analytic_target(model, box, 1.0));
     nominal = nominal_slot_state(model, box.longitude, model.length_unit());
   }
 };
@@ -177,11 +179,15 @@ void YearOfArcs(benchmark::State& state) {
   const YearCase& c = year_case();
   const SeedModel& m = c.model;
   const int method = static_cast<int>(state.range(0));
-  const EopMap autonomous = build_autonomous_eop_map(m, 86400.0, c.nominal, 4);
   const double year = 365.0 * 86400.0 / m.time_unit();
-  double dv = 0.0;
+  double dv = 0.0, burnt = 0.0;
+  int arcs = 0;
   for (auto _ : state) {
-    dv = 0.0;
+    dv = burnt = 0.0;
+    arcs = 0;
+    double mass = 3000.0;
+    std::optional<EopMap> autonomous;
+    if (method == 2) autonomous = build_autonomous_eop_map(m, 86400.0, c.nominal, 4);
     Vec6d x = c.cycles[0].target;
     for (std::size_t k = 0; k + 1 < c.cycles.size(); ++k) {
       const CycleTarget& cy = c.cycles[k];
@@ -190,19 +196,28 @@ void YearOfArcs(benchmark::State& state) {
       const Vec6d xc = seed_free_drift(m, cy.start, cy.free_drift / m.time_unit(), x, step_count(cy.free_drift, 3600.0));
       const Vec6d& xt = c.cycles[k + 1].target;
       EopArc a;
-      if (method == 0) {
-        a = solve_eop_shooting(m, tc, 86400.0, xc, xt, 3000.0);
-      } else {
-        const Vec6d l = method == 2 ? eop_costate_da_stm(m, autonomous, tc, xc, xt)
-                                    : eop_costate_from_map(build_eop_map(m, tc, 86400.0, c.nominal, method == 1 ? 2 : 1), xc, xt);
-        a = propagate_eop_arc(m, tc, 86400.0, xc, l, xt, 3000.0);
+      try {
+        if (method == 0) {
+          a = solve_eop_shooting(m, tc, 86400.0, xc, xt, mass);
+        } else {
+          const Vec6d l = method == 2 ? eop_costate_da_stm(m, *autonomous, tc, xc, xt)
+                                      : eop_costate_from_map(build_eop_map(m, tc, 86400.0, c.nominal, method == 1 ? 2 : 1), xc, xt);
+          a = propagate_eop_arc(m, tc, 86400.0, xc, l, xt, mass);
+        }
+      } catch (const sk::Error&) {
+        break;  // order 1: an arc that burns the whole satellite (the thesis's failure, §3.4)
       }
       dv += a.delta_v;
+      burnt += a.burnt_mass;
+      mass -= a.burnt_mass;
       x = a.final_state;
+      ++arcs;
     }
     benchmark::DoNotOptimize(dv);
   }
   state.counters["delta_v_m_s"] = dv;
+  state.counters["propellant_kg"] = burnt;
+  state.counters["arcs"] = arcs;
 }
 
 void AutonomousMapBuild(benchmark::State& state) {
@@ -215,7 +230,7 @@ void AutonomousMapBuild(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(YearOfArcs)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(YearOfArcs)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(AutonomousMapBuild)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(EopShootingOneArc)->Unit(benchmark::kMillisecond);
 BENCHMARK(EopMapBuildAndInvert)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -80,6 +80,33 @@ string(REPLACE "method = \"da\"\norder = 2" "method = \"fop\"" da_fop_text "${da
 file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "${da_fop_text}")
 sk_cli_run(geo-da-60E-fop-29d ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "" "validation")
 # dafop — end
+# dacycle (issue #13 item 7) — begin: the per-cycle reports (da_cycles.csv, da_thrust.csv) of
+# examples/geo-da-60E-da.toml cut to two short cycles (drifts of 2–3 days, 6 days in all), checked
+# against the run's other files by tests/cli/da_cycles_check.py.
+file(READ ${PROJECT_SOURCE_DIR}/examples/geo-da-60E-da.toml da_cycles_text)
+string(REPLACE "duration_days = 365" "duration_days = 6" da_cycles_text "${da_cycles_text}")
+string(REPLACE "drift_min_days = 10.0" "drift_min_days = 2.0" da_cycles_text "${da_cycles_text}")
+string(REPLACE "drift_max_days = 32.0" "drift_max_days = 3.0" da_cycles_text "${da_cycles_text}")
+file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles.toml "${da_cycles_text}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/geo-da-60E-da.toml)
+sk_cli_run(geo-da-2cycles ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles.toml "" "unit")
+find_program(SK_PYTHON3_FOR_DA NAMES python3)
+# The same in a ±0.004° box, which the satellite leaves on every edge but the east in drift (the
+# second plan then falls off the 10-minute metric grid).
+string(REPLACE "half_width_longitude_deg = 0.05" "half_width_longitude_deg = 0.004" da_tight_text "${da_cycles_text}")
+string(REPLACE "half_width_latitude_deg = 0.05" "half_width_latitude_deg = 0.004" da_tight_text "${da_tight_text}")
+file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles-tight.toml "${da_tight_text}")
+sk_cli_run(geo-da-2cycles-tight ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles-tight.toml "" "unit")
+foreach(case IN ITEMS geo-da-2cycles:0.05 geo-da-2cycles-tight:0.004)
+  string(REGEX REPLACE ":.*" "" run "${case}")
+  string(REGEX REPLACE ".*:" "" half "${case}")
+  add_test(NAME cli.run.${run}.da_cycles
+           COMMAND ${SK_PYTHON3_FOR_DA} ${CMAKE_CURRENT_SOURCE_DIR}/cli/da_cycles_check.py ${CMAKE_BINARY_DIR}/cli-run-${run}
+                   2 3800 ${half} ${half})
+  set_tests_properties(cli.run.${run}.da_cycles PROPERTIES LABELS unit FIXTURES_REQUIRED cli-run-${run}
+                       PASS_REGULAR_EXPRESSION "da cycles: OK")
+endforeach()
+# dacycle — end
 # The two-satellite fleet: both satellites and their closest approach (pairs.csv, summary "fleet").
 set(fleet_dir ${CMAKE_BINARY_DIR}/cli-run-fleet-2)
 add_test(NAME cli.run.fleet-2.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fleet_dir})

@@ -224,6 +224,12 @@ maneuver::ManeuverPlan DaStationKeepingPlanner::plan(const maneuver::PlanningCon
   out.diagnostics["predicted_margin_deg"] = rec.predicted_margin / constants::deg;
   out.diagnostics["model_residual"] = rec.model_residual;
   out.diagnostics["solver_evaluations"] = rec.solver_evaluations;
+  // The arc and its target for the closed loop's per-cycle report (sk/sim ThrustArcCycle, da_cycles.csv).
+  out.diagnostics["arc_duration_s"] = settings_.arc_duration;
+  const Vec6d target_gcrf = seed_to_gcrf(m, t0 + span, target.target);
+  static const char* const target_keys[6] = {"target_gcrf_x_m",    "target_gcrf_y_m",    "target_gcrf_z_m",
+                                             "target_gcrf_vx_m_s", "target_gcrf_vy_m_s", "target_gcrf_vz_m_s"};
+  for (int k = 0; k < 6; ++k) out.diagnostics[target_keys[k]] = target_gcrf[k];
   out.diagnostics["plan_cpu_s"] = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   last_target_ = target;

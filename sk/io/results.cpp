@@ -198,6 +198,49 @@ std::string conjunctions_csv(const sim::RunResults& r) {
   return s;
 }
 
+// dacycle (issue #13 item 7) — begin: the DA planner's cycles as the truth flew them
+// (sim::ThrustArcCycle; columns in docs/models.md "Per-cycle reports").
+bool has_arc_cycles(const sim::RunResults& r) {
+  for (const auto& sat : r.satellites)
+    if (!sat.arc_cycles.empty()) return true;
+  return false;
+}
+
+std::string da_cycles_csv(const sim::RunResults& r) {
+  std::string s =
+      "satellite,cycle,plan_utc,arc_end_utc,cycle_end_utc,target_position_error_m,target_velocity_error_mps,"
+      "thrust_outside_east_s,thrust_outside_west_s,thrust_outside_north_s,thrust_outside_south_s,"
+      "drift_outside_east_s,drift_outside_west_s,drift_outside_north_s,drift_outside_south_s,"
+      "dv_mps,propellant_kg,mass_start_kg,peak_thrust_requested_n,peak_thrust_executed_n,plan_cpu_s\n";
+  for (const auto& sat : r.satellites)
+    for (std::size_t k = 0; k < sat.arc_cycles.size(); ++k) {
+      const auto& c = sat.arc_cycles[k];
+      // An arc that ends after the run has no truth at its end: empty errors and propellant.
+      const std::string pos = c.arc_end_reached ? fmt::format("{:.3f}", c.position_error) : std::string();
+      const std::string vel = c.arc_end_reached ? fmt::format("{:.6f}", c.velocity_error) : std::string();
+      const std::string prop = c.arc_end_reached ? fmt::format("{:.6f}", c.propellant) : std::string();
+      s += fmt::format("{},{},{},{},{},{},{},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.6f},{},{:.6f},{:.6f},{:.6f},{:.4f}\n",
+                       csv_field(sat.name), k + 1, c.plan_epoch.to_iso(TimeScale::UTC, 3),
+                       c.arc_end.to_iso(TimeScale::UTC, 3), c.cycle_end.to_iso(TimeScale::UTC, 3), pos, vel,
+                       c.outside_thrust[0], c.outside_thrust[1], c.outside_thrust[2], c.outside_thrust[3],
+                       c.outside_drift[0], c.outside_drift[1], c.outside_drift[2], c.outside_drift[3], c.delta_v, prop,
+                       c.mass_start, c.peak_thrust_requested, c.peak_thrust_executed, c.plan_cpu);
+    }
+  return s;
+}
+
+std::string da_thrust_csv(const sim::RunResults& r) {
+  std::string s = "satellite,cycle,epoch_utc,thrust_n,accel_mps2,dir_r,dir_t,dir_n,mass_kg\n";
+  for (const auto& sat : r.satellites)
+    for (std::size_t k = 0; k < sat.arc_cycles.size(); ++k)
+      for (const auto& p : sat.arc_cycles[k].samples)
+        s += fmt::format("{},{},{},{:.9g},{:.9e},{:.9f},{:.9f},{:.9f},{:.6f}\n", csv_field(sat.name), k + 1,
+                         p.epoch.to_iso(TimeScale::UTC, 3), p.thrust, p.acceleration, p.direction_rtn.x(),
+                         p.direction_rtn.y(), p.direction_rtn.z(), p.mass);
+  return s;
+}
+// dacycle — end
+
 bool has_plan_diagnostics(const sim::RunResults& r) {
   for (const auto& sat : r.satellites)
     if (!sat.plan_diagnostics.empty()) return true;
@@ -276,6 +319,10 @@ void write_results(const sim::RunResults& results, ResultsDirectory& out) {
   out.write_file("timeline.csv", timeline);
   if (results.satellites.size() > 1) out.write_file("pairs.csv", pairs_csv(results));
   if (has_plan_diagnostics(results)) out.write_file("plans.csv", plans_csv(results));  // issue #13
+  if (has_arc_cycles(results)) {  // dacycle (issue #13 item 7)
+    out.write_file("da_cycles.csv", da_cycles_csv(results));
+    out.write_file("da_thrust.csv", da_thrust_csv(results));
+  }
   if (results.conjunction_screening) {
     out.write_file("conjunctions.csv", conjunctions_csv(results));
     std::size_t k = 0;

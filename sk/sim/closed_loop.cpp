@@ -423,6 +423,85 @@ void truth_misses(const ConjunctionSettings& cs, const SatelliteLoop& l, const p
   }
 }
 
+// dacycle (issue #13 item 7) — begin: the per-cycle report of a planner that returns its thrust
+// arc's length and target (the DA planner's diagnostics arc_duration_s, target_gcrf_*), as the
+// truth flies it (sk/sim/results.hpp ThrustArcCycle).
+void open_arc_cycle(const Epoch& t, const maneuver::ManeuverPlan& plan, const detail::TruthRun& truth,
+                    SatelliteResults& res) {
+  const auto& d = plan.diagnostics;
+  const auto arc = d.find("arc_duration_s");
+  if (arc == d.end()) return;
+  static const char* const keys[6] = {"target_gcrf_x_m",    "target_gcrf_y_m",    "target_gcrf_z_m",
+                                      "target_gcrf_vx_m_s", "target_gcrf_vy_m_s", "target_gcrf_vz_m_s"};
+  ThrustArcCycle c;
+  for (int k = 0; k < 6; ++k) {
+    const auto it = d.find(keys[k]);
+    if (it == d.end()) throw InternalError(std::string("a plan with arc_duration_s lacks ") + keys[k]);
+    c.target_gcrf[k] = it->second;
+  }
+  auto value = [&](const char* key) { const auto it = d.find(key); return it == d.end() ? 0.0 : it->second; };
+  c.plan_epoch = t;
+  c.arc_end = t + arc->second;
+  c.cycle_end = c.arc_end;
+  c.mass_start = truth.mass();
+  c.peak_thrust_requested = value("peak_thrust_n");
+  c.plan_cpu = value("plan_cpu_s");
+  c.last_sample = res.arc_cycles.empty() ? t : res.arc_cycles.back().last_sample;
+  if (!res.arc_cycles.empty()) res.arc_cycles.back().cycle_end = t;
+  c.samples.push_back({t, 0.0, 0.0, Vec3d::Zero(), truth.mass()});
+  res.arc_cycles.push_back(std::move(c));
+}
+
+// After an advance: the metric samples into the open cycle's outside times and arc samples, and the
+// truth at the arc's end (the loop stops the truth there).
+void record_arc_cycle(const SatelliteLoop& l, SatelliteResults& res) {
+  if (res.arc_cycles.empty() || l.frame == nullptr || l.slot == nullptr) return;
+  ThrustArcCycle& c = res.arc_cycles.back();
+  for (const auto& s : l.truth->metric_samples()) {
+    if (!(s.epoch > c.last_sample + 1e-9)) continue;
+    const auto ll = l.frame->longitude_latitude(s.epoch, s.state.head<3>());
+    const double dt = s.epoch - c.last_sample;
+    c.last_sample = s.epoch;
+    const bool thrusting = s.epoch <= c.arc_end + 1e-9;
+    double* outside = thrusting ? c.outside_thrust : c.outside_drift;
+    if (ll.longitude_offset > l.slot->longitude_half_width) outside[0] += dt;
+    if (ll.longitude_offset < -l.slot->longitude_half_width) outside[1] += dt;
+    if (ll.latitude > l.slot->latitude_half_width) outside[2] += dt;
+    if (ll.latitude < -l.slot->latitude_half_width) outside[3] += dt;
+    if (s.epoch < c.arc_end - 1e-6) c.samples.push_back({s.epoch, 0.0, 0.0, Vec3d::Zero(), s.mass});
+  }
+  if (!c.arc_end_reached && std::abs(l.truth->now() - c.arc_end) < 1e-6) {
+    c.arc_end_reached = true;
+    c.truth_at_arc_end = l.truth->state();
+    c.position_error = (c.truth_at_arc_end.head<3>() - c.target_gcrf.head<3>()).norm();
+    c.velocity_error = (c.truth_at_arc_end.tail<3>() - c.target_gcrf.tail<3>()).norm();
+    c.propellant = c.mass_start - l.truth->mass();
+    c.samples.push_back({c.arc_end, 0.0, 0.0, Vec3d::Zero(), l.truth->mass()});
+  }
+}
+
+// At the run's end: the executed burns (after execution errors) into each cycle's ΔV, peak and samples.
+void close_arc_cycles(const Epoch& end, SatelliteResults& res) {
+  if (res.arc_cycles.empty()) return;
+  if (res.arc_cycles.back().cycle_end > end) res.arc_cycles.back().cycle_end = end;
+  for (ThrustArcCycle& c : res.arc_cycles) {
+    for (const auto& b : res.burns) {
+      if (!(b.start >= c.plan_epoch - 1e-9 && b.start < c.cycle_end - 1e-9)) continue;
+      c.delta_v += b.delta_v;
+      c.peak_thrust_executed = std::max(c.peak_thrust_executed, b.thrust);
+    }
+    for (ThrustArcSample& s : c.samples)
+      for (const auto& b : res.burns)
+        if (b.start <= s.epoch + 1e-9 && s.epoch < b.end() - 1e-9) {  // the burn executing on [start, end)
+          s.thrust = b.thrust;
+          s.acceleration = s.mass > 0.0 ? b.thrust / s.mass : 0.0;
+          s.direction_rtn = b.direction_rtn;
+          break;
+        }
+  }
+}
+// dacycle — end
+
 }  // namespace
 
 RunResults run(const Scenario& scenario, const RunOptions& options) {
@@ -561,6 +640,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
       if (scenario.conjunctions) screen_plan(scenario, i, l, context, plan, res);
       res.plans += 1;
       if (!plan.diagnostics.empty()) res.plan_diagnostics.push_back({t, plan.diagnostics});  // issue #13
+      open_arc_cycle(t, plan, *l.truth, res);  // dacycle (issue #13 item 7)
       res.metrics.firings_dropped += static_cast<int>(plan.dropped.size());
       for (auto& w : plan.warnings) res.warnings.push_back(std::move(w));
       l.truth->add_burns(plan.burns);
@@ -600,7 +680,14 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
       if (l.planner && l.next_plan < until) until = l.next_plan;
     std::vector<propagate::SampledState> advance_start(n);
     for (std::size_t i = 0; i < n; ++i) advance_start[i] = {loop[i].truth->now(), loop[i].truth->state(), loop[i].truth->mass()};
+    // dacycle (issue #13 item 7) — begin: the truth stops at the end of a reported thrust arc.
+    for (const auto& sat : out.satellites)
+      if (!sat.arc_cycles.empty() && !sat.arc_cycles.back().arc_end_reached && sat.arc_cycles.back().arc_end > t + 1e-6 &&
+          sat.arc_cycles.back().arc_end < until)
+        until = sat.arc_cycles.back().arc_end;
+    // dacycle — end
     for (auto& l : loop) l.truth->advance_to(until);
+    for (std::size_t i = 0; i < n; ++i) record_arc_cycle(loop[i], out.satellites[i]);  // dacycle (issue #13 item 7)
     if (scenario.conjunctions)
       for (std::size_t i = 0; i < n; ++i) truth_misses(*scenario.conjunctions, loop[i], advance_start[i], t, until, out.satellites[i]);
     if (n > 1) {
@@ -613,6 +700,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
   for (std::size_t i = 0; i < n; ++i) {
     out.satellites[i].prediction_evaluations = *loop[i].prediction_evaluations;
     add_summary_warnings(scenario.satellites[i], out.satellites[i]);
+    close_arc_cycles(out.end, out.satellites[i]);  // dacycle (issue #13 item 7)
   }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

@@ -109,6 +109,38 @@ struct ConjunctionRecord {
   Epoch truth_tca;
 };
 
+// dacycle (issue #13 item 7) — begin: the per-cycle report of a planner that flies one thrust arc
+// per cycle toward a target state (the DA planner, Carcano 2022 §3: drift, then a 1-day arc), as
+// the truth flew it; written to da_cycles.csv and da_thrust.csv. A cycle runs from its plan to the
+// next plan (or the run's end); its thrust phase is the arc [plan, plan + arc duration].
+struct ThrustArcSample {
+  Epoch epoch;
+  double thrust = 0.0;                   // N, executed (0 between burns)
+  double acceleration = 0.0;             // m/s², thrust / truth mass (|u|)
+  Vec3d direction_rtn = Vec3d::Zero();   // unit, of the burn executing (zero between burns)
+  double mass = 0.0;                     // kg, the truth's
+};
+struct ThrustArcCycle {
+  Epoch plan_epoch, arc_end, cycle_end;
+  Vec6d target_gcrf = Vec6d::Zero();     // the plan's target at the arc's end (m, m/s)
+  bool arc_end_reached = false;          // the truth reached the arc's end within the run
+  Vec6d truth_at_arc_end = Vec6d::Zero();
+  double position_error = 0.0, velocity_error = 0.0;  // m, m/s: |truth − target| at the arc's end
+  // s outside each band edge (east, west, north, south) on the metric grid, during the thrust arc
+  // and during the drift (each sample counts the interval since the previous one, as the summary's
+  // time_outside_box does; a sample beyond two edges counts for both).
+  double outside_thrust[4] = {0, 0, 0, 0}, outside_drift[4] = {0, 0, 0, 0};
+  double delta_v = 0.0;                  // m/s, Σ of the executed burns of the cycle
+  double propellant = 0.0;               // kg, truth mass at the plan − at the arc's end
+  double mass_start = 0.0;               // kg
+  double peak_thrust_requested = 0.0;    // N, the plan's continuous arc (may exceed the thruster)
+  double peak_thrust_executed = 0.0;     // N, largest executed burn thrust
+  double plan_cpu = 0.0;                 // s, CPU time of the plan (the method's cost)
+  Epoch last_sample;                     // of the metric grid (bookkeeping of the outside times)
+  std::vector<ThrustArcSample> samples;  // plan epoch, the metric grid inside the arc, arc end
+};
+// dacycle — end
+
 struct SatelliteResults {
   std::string name;
   std::string object_id = "UNKNOWN";
@@ -128,6 +160,7 @@ struct SatelliteResults {
   std::optional<LeoGroundTrackMetrics> leo;  // leo2 (issue #16): aoc planner only
   std::vector<PlanDiagnostics> plan_diagnostics;  // plans that returned diagnostics (issue #13)
   std::vector<ConjunctionRecord> conjunctions;     // the [conjunctions] pipeline's assessments
+  std::vector<ThrustArcCycle> arc_cycles;          // dacycle (issue #13 item 7): the DA planner's cycles
 };
 
 // The closest approach of two satellites over the run, on the metric sampling grid: the 3D
