@@ -97,7 +97,15 @@ string(REPLACE "half_width_longitude_deg = 0.05" "half_width_longitude_deg = 0.0
 string(REPLACE "half_width_latitude_deg = 0.05" "half_width_latitude_deg = 0.004" da_tight_text "${da_tight_text}")
 file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles-tight.toml "${da_tight_text}")
 sk_cli_run(geo-da-2cycles-tight ${CMAKE_BINARY_DIR}/geo-da-60E-da-2cycles-tight.toml "" "unit")
-foreach(case IN ITEMS geo-da-2cycles:0.05 geo-da-2cycles-tight:0.004)
+# examples/geo-da-60E-da_stm.toml cut the same way (the autonomous order-4 map built at the first plan).
+file(READ ${PROJECT_SOURCE_DIR}/examples/geo-da-60E-da_stm.toml da_stm_text)
+string(REPLACE "duration_days = 365" "duration_days = 6" da_stm_text "${da_stm_text}")
+string(REPLACE "drift_min_days = 10.0" "drift_min_days = 2.0" da_stm_text "${da_stm_text}")
+string(REPLACE "drift_max_days = 32.0" "drift_max_days = 3.0" da_stm_text "${da_stm_text}")
+file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-da_stm-2cycles.toml "${da_stm_text}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/geo-da-60E-da_stm.toml)
+sk_cli_run(geo-da_stm-2cycles ${CMAKE_BINARY_DIR}/geo-da-60E-da_stm-2cycles.toml "" "unit")
+foreach(case IN ITEMS geo-da-2cycles:0.05 geo-da-2cycles-tight:0.004 geo-da_stm-2cycles:0.05)
   string(REGEX REPLACE ":.*" "" run "${case}")
   string(REGEX REPLACE ".*:" "" half "${case}")
   add_test(NAME cli.run.${run}.da_cycles
