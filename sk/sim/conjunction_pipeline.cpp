@@ -49,6 +49,19 @@ Mat6d fleet_inertial_covariance(const Mat6d& rtn, const Vec6d& state) {
   return 0.5 * (c + c.transpose());
 }
 
+// The encounter at TCA of a record whose approach and RTN covariances are filled in.
+conjunction::ConjunctionGeometry tca_geometry(const ConjunctionRecord& r, double hard_body_radius) {
+  conjunction::ConjunctionGeometry g;
+  g.r_primary = r.approach.primary_state.head<3>();
+  g.v_primary = r.approach.primary_state.tail<3>();
+  g.r_secondary = r.approach.secondary_state.head<3>();
+  g.v_secondary = r.approach.secondary_state.tail<3>();
+  g.covariance_primary_rtn = r.satellite_covariance.rtn.topLeftCorner<3, 3>();
+  g.covariance_secondary_rtn = r.object_covariance.rtn.topLeftCorner<3, 3>();
+  g.hard_body_radius = hard_body_radius;
+  return g;
+}
+
 }  // namespace
 
 Mat6d propagate_covariance_rtn(const Mat6d& covariance_rtn_0, const Vec6d& state_0, const Epoch& epoch_0,
@@ -145,14 +158,7 @@ std::vector<ConjunctionRecord> screen_prediction(const ConjunctionSettings& sett
       r.screening = o;
       r.hard_body_radius = settings.hard_body_radius;
       r.method = settings.method;
-      conjunction::ConjunctionGeometry g;
-      g.r_primary = e.primary_state.head<3>();
-      g.v_primary = e.primary_state.tail<3>();
-      g.r_secondary = e.secondary_state.head<3>();
-      g.v_secondary = e.secondary_state.tail<3>();
-      g.covariance_primary_rtn = r.satellite_covariance.rtn.topLeftCorner<3, 3>();
-      g.covariance_secondary_rtn = r.object_covariance.rtn.topLeftCorner<3, 3>();
-      g.hard_body_radius = settings.hard_body_radius;
+      const conjunction::ConjunctionGeometry g = tca_geometry(r, settings.hard_body_radius);
       const EncounterProbability p = encounter_probability(g, settings.method);
       r.pc = p.pc;
       r.mahalanobis_sq = p.mahalanobis_sq;
@@ -214,14 +220,7 @@ std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& sett
     r.screening = options;
     r.hard_body_radius = settings.hard_body_radius;
     r.method = "hall3d";
-    conjunction::ConjunctionGeometry g;
-    g.r_primary = e.primary_state.head<3>();
-    g.v_primary = e.primary_state.tail<3>();
-    g.r_secondary = e.secondary_state.head<3>();
-    g.v_secondary = e.secondary_state.tail<3>();
-    g.covariance_primary_rtn = r.satellite_covariance.rtn.topLeftCorner<3, 3>();
-    g.covariance_secondary_rtn = r.object_covariance.rtn.topLeftCorner<3, 3>();
-    g.hard_body_radius = settings.hard_body_radius;
+    const conjunction::ConjunctionGeometry g = tca_geometry(r, settings.hard_body_radius);
     r.mahalanobis_sq = conjunction::mahalanobis_sq(conjunction::project_encounter(g).encounter);
     const conjunction::ObjectState pa{e.primary_state, fleet_inertial_covariance(r.satellite_covariance.rtn, e.primary_state)};
     const conjunction::ObjectState pb{e.secondary_state, fleet_inertial_covariance(r.object_covariance.rtn, e.secondary_state)};
