@@ -50,7 +50,7 @@ int run(const RunArguments& args) {
   fmt::print("results written to {}/ (summary.json, maneuvers.csv, timeline.csv, ephemeris.oem{}{}{})\n", dir,
              results.satellites.size() > 1 ? ", pairs.csv" : "",
              io::has_plan_diagnostics(results) ? ", plans.csv" : "",  // plans.csv: issue #13
-             io::has_arc_cycles(results) ? ", da_cycles.csv, da_thrust.csv" : "");  // dacycle (issue #13 item 7)
+             io::has_arc_cycles(results) ? ", da_cycles.csv, da_thrust.csv" : "");  // issue #13 item 7
   // The report is made from the committed files, as `stationkeep report` would make it.
   if (args.report) fmt::print("report written to {}\n", io::write_report_with(dir, plotly_js));
   return exit_ok;

@@ -121,7 +121,7 @@ void BM_Coppola3D_Event1(benchmark::State& state) {
 }
 BENCHMARK(BM_Coppola3D_Event1)->Unit(benchmark::kMillisecond);
 
-// screen3d (issue #17): Coppola 3D on event 1 with the largest accepted hard-body radius, 10 km.
+// Issue #17: Coppola 3D on event 1 with the largest accepted hard-body radius, 10 km.
 void BM_Coppola3D_Event1_Hbr10km(benchmark::State& state) {
   const auto& g = events().front();
   const ObjectState p = object(g.r_primary, g.v_primary, g.covariance_primary_rtn);

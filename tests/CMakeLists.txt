@@ -80,7 +80,7 @@ string(REPLACE "method = \"da\"\norder = 2" "method = \"fop\"" da_fop_text "${da
 file(WRITE ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "${da_fop_text}")
 sk_cli_run(geo-da-60E-fop-29d ${CMAKE_BINARY_DIR}/geo-da-60E-fop-29d.toml "" "validation")
 # dafop — end
-# dacycle (issue #13 item 7) — begin: the per-cycle reports (da_cycles.csv, da_thrust.csv) of
+# Issue #13 item 7: the per-cycle reports (da_cycles.csv, da_thrust.csv) of
 # examples/geo-da-60E-da.toml cut to two short cycles (drifts of 2–3 days, 6 days in all), checked
 # against the run's other files by tests/cli/da_cycles_check.py.
 file(READ ${PROJECT_SOURCE_DIR}/examples/geo-da-60E-da.toml da_cycles_text)
@@ -114,7 +114,6 @@ foreach(case IN ITEMS geo-da-2cycles:0.05 geo-da-2cycles-tight:0.004 geo-da_stm-
   set_tests_properties(cli.run.${run}.da_cycles PROPERTIES LABELS unit FIXTURES_REQUIRED cli-run-${run}
                        PASS_REGULAR_EXPRESSION "da cycles: OK")
 endforeach()
-# dacycle — end
 # The two-satellite fleet: both satellites and their closest approach (pairs.csv, summary "fleet").
 set(fleet_dir ${CMAKE_BINARY_DIR}/cli-run-fleet-2)
 add_test(NAME cli.run.fleet-2.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fleet_dir})

@@ -198,7 +198,7 @@ std::string conjunctions_csv(const sim::RunResults& r) {
   return s;
 }
 
-// dacycle (issue #13 item 7) — begin: the DA planner's cycles as the truth flew them
+// Issue #13 item 7: the DA planner's cycles as the truth flew them
 // (sim::ThrustArcCycle; columns in docs/models.md "Per-cycle reports").
 bool has_arc_cycles(const sim::RunResults& r) {
   for (const auto& sat : r.satellites)
@@ -239,7 +239,6 @@ std::string da_thrust_csv(const sim::RunResults& r) {
                          p.direction_rtn.y(), p.direction_rtn.z(), p.mass);
   return s;
 }
-// dacycle — end
 
 bool has_plan_diagnostics(const sim::RunResults& r) {
   for (const auto& sat : r.satellites)
@@ -319,7 +318,7 @@ void write_results(const sim::RunResults& results, ResultsDirectory& out) {
   out.write_file("timeline.csv", timeline);
   if (results.satellites.size() > 1) out.write_file("pairs.csv", pairs_csv(results));
   if (has_plan_diagnostics(results)) out.write_file("plans.csv", plans_csv(results));  // issue #13
-  if (has_arc_cycles(results)) {  // dacycle (issue #13 item 7)
+  if (has_arc_cycles(results)) {  // issue #13 item 7
     out.write_file("da_cycles.csv", da_cycles_csv(results));
     out.write_file("da_thrust.csv", da_thrust_csv(results));
   }

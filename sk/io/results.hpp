@@ -24,7 +24,7 @@ std::string pairs_csv(const sim::RunResults& results);
 // planner returned any (the DA planner's per-cycle drift, ΔV, peak thrust, predicted miss).
 std::string plans_csv(const sim::RunResults& results);
 bool has_plan_diagnostics(const sim::RunResults& results);
-// dacycle (issue #13 item 7): da_cycles.csv (one row per cycle of the DA planner: target error at the
+// Issue #13 item 7: da_cycles.csv (one row per cycle of the DA planner: target error at the
 // arc's end, time beyond each band edge in thrust and in drift, ΔV, propellant, peak thrust, plan
 // CPU) and da_thrust.csv (the executed u(t), T(t) and the truth's m(t) over each arc); written when
 // a planner reported thrust arcs.

@@ -223,7 +223,7 @@ geo::ConvexSettings parse_convex(StrictTable t, const geo::ConventionalPlannerSe
   c.polygon_sides = static_cast<int>(t.integer("polygon_sides", 32, 32, 1024));
   c.window_weight = t.bounded("window_weight", 0.1, 0.0, 1e9, true);
   c.target_weight = t.bounded("target_weight", 1e3, 0.0, 1e9, true);
-  // fidelity (issue #20): the LP method of the plans; barrier_no_crossover is the interior point
+  // Issue #20: the LP method of the plans; barrier_no_crossover is the interior point
   // of de Bruijn 2017's MOSEK (docs/models.md, "Final |ΔL| window").
   {
     using Method = optim::LpSolverOptions::Method;
@@ -660,15 +660,14 @@ sim::ConjunctionSettings parse_conjunctions(StrictTable t, const std::string& ba
   if (c.avoidance == "geo")
     for (const sim::SatelliteScenario& sat : s.satellites)
       if (!sat.slot) t.fail("avoidance", "\"geo\" needs every satellite's slot (" + sat.name + " has none)");
-  // screen3d (issue #17 item 4) — begin: fleet-pair screening (a sphere, m; 0: off).
+  // Issue #17 item 4: fleet-pair screening (a sphere, m; 0: off).
   c.fleet_screening_distance = t.bounded("fleet_screening_distance_m", 0.0, 0.0, 1e6);
   if (c.fleet_screening_distance > 0.0 && c.fleet_screening_distance < 1.0)
     t.fail("fleet_screening_distance_m", "must be 0 (no fleet screening) or at least 1 m");
   if (c.fleet_screening_distance > 0.0 && s.satellites.size() < 2)
     t.fail("fleet_screening_distance_m", "needs a fleet: the scenario has one satellite");
-  // screen3d — end
   const std::vector<std::string> files = t.strings("catalogue");
-  if (files.empty() && !(c.fleet_screening_distance > 0.0))  // screen3d: a fleet alone may be screened
+  if (files.empty() && !(c.fleet_screening_distance > 0.0))  // a fleet alone may be screened
     t.fail("catalogue", "no catalogue file: give one or more TLE, OMM or OEM files");
   t.finish();  // every key checked before any file is read
   io::CatalogueSpan span;

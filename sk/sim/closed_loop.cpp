@@ -81,7 +81,7 @@ struct SatelliteLoop {
   };
   std::vector<Avoidance> avoidances;
   std::optional<Epoch> last_screening;  // planning epoch of the last screening of the plan
-  std::optional<detail::FleetMember> screened;  // screen3d (issue #17 item 4): the plan last screened
+  std::optional<detail::FleetMember> screened;  // Issue #17 item 4: the plan last screened
   const geo::Slot* slot = nullptr;
 };
 
@@ -291,7 +291,7 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
                                : sat.orbit_determination.covariance_rtn;
   std::vector<ConjunctionRecord> records =
       detail::screen_prediction(cs, sat.name, sat.object_id, now, prediction, context.estimated_state, covariance);
-  // screen3d (issue #17 item 4): what the fleet-pair screening of this epoch sees (re-predicted
+  // Issue #17 item 4: what the fleet-pair screening of this epoch sees (re-predicted
   // below when an avoidance is merged).
   l.screened = detail::FleetMember{sat.name, sat.object_id, now, prediction, context.estimated_state, covariance};
   for (ConjunctionRecord& r : records) {
@@ -404,11 +404,11 @@ void screen_plan(const Scenario& scenario, std::size_t i, SatelliteLoop& l, cons
     r.predicted_miss_after = miss_after;
     l.avoidances.push_back({now, d.start, d.end, r.approach.tca, r.object.name, r.object.id, d.burns});
     res.conjunctions.push_back(std::move(r));
-    if (cs.fleet_screening_distance > 0.0) l.screened->prediction = predict(plan.burns);  // screen3d
+    if (cs.fleet_screening_distance > 0.0) l.screened->prediction = predict(plan.burns);
   }
 }
 
-// screen3d (issue #17 item 4) — begin: after every satellite due at `now` has planned, each pair of
+// Issue #17 item 4: after every satellite due at `now` has planned, each pair of
 // which at least one was screened now is screened against each other over the look-ahead
 // (detail::screen_fleet_pair), each from its last screened plan. Above the threshold the conjunction
 // is reported (a warning of both satellites), not avoided: the fleet's separation is the
@@ -435,14 +435,13 @@ void screen_fleet(const Scenario& scenario, const std::vector<SatelliteLoop>& lo
       }
     }
 }
-// screen3d — end
 
 // The truth's closest approach for every assessed conjunction whose TCA fell in the last advance.
 void truth_misses(const ConjunctionSettings& cs, const SatelliteLoop& l, const propagate::SampledState& start,
                   const Epoch& from, const Epoch& until, SatelliteResults& res) {
   constexpr double window = 300.0;
   for (ConjunctionRecord& r : res.conjunctions) {
-    if (r.fleet_satellite >= 0) continue;  // screen3d: a fleet pair has no catalogue trajectory
+    if (r.fleet_satellite >= 0) continue;  // a fleet pair has no catalogue trajectory
     if (!(r.approach.tca > from && r.approach.tca <= until) || !std::isnan(r.truth_miss_distance)) continue;
     // The latest exact truth state at or before the search window.
     propagate::SampledState begin = start;
@@ -458,7 +457,7 @@ void truth_misses(const ConjunctionSettings& cs, const SatelliteLoop& l, const p
   }
 }
 
-// dacycle (issue #13 item 7) — begin: the per-cycle report of a planner that returns its thrust
+// Issue #13 item 7: the per-cycle report of a planner that returns its thrust
 // arc's length and target (the DA planner's diagnostics arc_duration_s, target_gcrf_*), as the
 // truth flies it (sk/sim/results.hpp ThrustArcCycle).
 void open_arc_cycle(const Epoch& t, const maneuver::ManeuverPlan& plan, const detail::TruthRun& truth,
@@ -535,7 +534,6 @@ void close_arc_cycles(const Epoch& end, SatelliteResults& res) {
         }
   }
 }
-// dacycle — end
 
 }  // namespace
 
@@ -675,7 +673,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
       if (scenario.conjunctions) screen_plan(scenario, i, l, context, plan, res);
       res.plans += 1;
       if (!plan.diagnostics.empty()) res.plan_diagnostics.push_back({t, plan.diagnostics});  // issue #13
-      open_arc_cycle(t, plan, *l.truth, res);  // dacycle (issue #13 item 7)
+      open_arc_cycle(t, plan, *l.truth, res);  // issue #13 item 7
       res.metrics.firings_dropped += static_cast<int>(plan.dropped.size());
       for (auto& w : plan.warnings) res.warnings.push_back(std::move(w));
       l.truth->add_burns(plan.burns);
@@ -710,20 +708,19 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
         l.prediction = l.predictor->predict(t, context.estimated_state, context.mass, until, plan.burns);
       }
     }
-    if (scenario.conjunctions && scenario.conjunctions->fleet_screening_distance > 0.0) screen_fleet(scenario, loop, t, out);  // screen3d
+    if (scenario.conjunctions && scenario.conjunctions->fleet_screening_distance > 0.0) screen_fleet(scenario, loop, t, out);
     Epoch until = out.end;
     for (const auto& l : loop)
       if (l.planner && l.next_plan < until) until = l.next_plan;
     std::vector<propagate::SampledState> advance_start(n);
     for (std::size_t i = 0; i < n; ++i) advance_start[i] = {loop[i].truth->now(), loop[i].truth->state(), loop[i].truth->mass()};
-    // dacycle (issue #13 item 7) — begin: the truth stops at the end of a reported thrust arc.
+    // Issue #13 item 7: the truth stops at the end of a reported thrust arc.
     for (const auto& sat : out.satellites)
       if (!sat.arc_cycles.empty() && !sat.arc_cycles.back().arc_end_reached && sat.arc_cycles.back().arc_end > t + 1e-6 &&
           sat.arc_cycles.back().arc_end < until)
         until = sat.arc_cycles.back().arc_end;
-    // dacycle — end
     for (auto& l : loop) l.truth->advance_to(until);
-    for (std::size_t i = 0; i < n; ++i) record_arc_cycle(loop[i], out.satellites[i]);  // dacycle (issue #13 item 7)
+    for (std::size_t i = 0; i < n; ++i) record_arc_cycle(loop[i], out.satellites[i]);  // issue #13 item 7
     if (scenario.conjunctions)
       for (std::size_t i = 0; i < n; ++i) truth_misses(*scenario.conjunctions, loop[i], advance_start[i], t, until, out.satellites[i]);
     if (n > 1) {
@@ -736,7 +733,7 @@ RunResults run(const Scenario& scenario, const RunOptions& options) {
   for (std::size_t i = 0; i < n; ++i) {
     out.satellites[i].prediction_evaluations = *loop[i].prediction_evaluations;
     add_summary_warnings(scenario.satellites[i], out.satellites[i]);
-    close_arc_cycles(out.end, out.satellites[i]);  // dacycle (issue #13 item 7)
+    close_arc_cycles(out.end, out.satellites[i]);  // issue #13 item 7
   }
   out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

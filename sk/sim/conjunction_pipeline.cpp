@@ -5,7 +5,7 @@
 
 #include "sk/conjunction/encounter.hpp"
 #include "sk/conjunction/probability2d.hpp"
-#include "sk/conjunction/probability_hall3d.hpp"  // screen3d
+#include "sk/conjunction/probability_hall3d.hpp"
 #include "sk/conjunction/two_body.hpp"
 #include "sk/core/error.hpp"
 #include "sk/optim/golden_section.hpp"
@@ -42,7 +42,7 @@ Mat6d rtn_block(const Vec6d& state) {
   return j;
 }
 
-// screen3d: an RTN covariance about `state` in the inertial axes.
+// An RTN covariance about `state` in the inertial axes.
 Mat6d fleet_inertial_covariance(const Mat6d& rtn, const Vec6d& state) {
   const Mat6d j = rtn_block(state);
   const Mat6d c = j.transpose() * rtn * j;
@@ -181,7 +181,7 @@ std::vector<ConjunctionRecord> screen_prediction(const ConjunctionSettings& sett
   return out;
 }
 
-// screen3d (issue #17 item 4) — begin
+// Issue #17 item 4
 std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& settings, const Epoch& epoch,
                                                  const FleetMember& a, int index_b, const FleetMember& b) {
   std::vector<ConjunctionRecord> out;
@@ -235,7 +235,6 @@ std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& sett
   }
   return out;
 }
-// screen3d — end
 
 }  // namespace sk::sim::detail
 

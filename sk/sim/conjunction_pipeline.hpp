@@ -68,7 +68,7 @@ std::vector<ConjunctionRecord> screen_prediction(const ConjunctionSettings& sett
                                                  std::shared_ptr<const maneuver::TrajectoryPrediction> prediction,
                                                  const Vec6d& estimate, const Mat6d& covariance_rtn);
 
-// screen3d (issue #17 item 4) — begin: fleet members screened against each other.
+// Issue #17 item 4: fleet members screened against each other.
 // A satellite of the fleet as its last screening saw it: the prediction screened then (estimate,
 // planned burns and pending avoidances, planning force model), the estimate and its covariance.
 struct FleetMember {
@@ -90,7 +90,6 @@ struct FleetMember {
 // pc = min(Nc, 1).
 std::vector<ConjunctionRecord> screen_fleet_pair(const ConjunctionSettings& settings, const Epoch& epoch,
                                                  const FleetMember& a, int index_b, const FleetMember& b);
-// screen3d — end
 
 }  // namespace sk::sim::detail
 

@@ -107,12 +107,12 @@ struct ConjunctionRecord {
   // when the run ended before it or the object's trajectory does not reach it).
   double truth_miss_distance = std::numeric_limits<double>::quiet_NaN();
   Epoch truth_tca;
-  // screen3d (issue #17 item 4): the other satellite's index for a fleet pair (object_source
+  // Issue #17 item 4: the other satellite's index for a fleet pair (object_source
   // "fleet"), -1 for a catalogue object.
   int fleet_satellite = -1;
 };
 
-// dacycle (issue #13 item 7) — begin: the per-cycle report of a planner that flies one thrust arc
+// Issue #13 item 7: the per-cycle report of a planner that flies one thrust arc
 // per cycle toward a target state (the DA planner, Carcano 2022 §3: drift, then a 1-day arc), as
 // the truth flew it; written to da_cycles.csv and da_thrust.csv. A cycle runs from its plan to the
 // next plan (or the run's end); its thrust phase is the arc [plan, plan + arc duration].
@@ -142,7 +142,6 @@ struct ThrustArcCycle {
   Epoch last_sample;                     // of the metric grid (bookkeeping of the outside times)
   std::vector<ThrustArcSample> samples;  // plan epoch, the metric grid inside the arc, arc end
 };
-// dacycle — end
 
 struct SatelliteResults {
   std::string name;
@@ -163,7 +162,7 @@ struct SatelliteResults {
   std::optional<LeoGroundTrackMetrics> leo;  // leo2 (issue #16): aoc planner only
   std::vector<PlanDiagnostics> plan_diagnostics;  // plans that returned diagnostics (issue #13)
   std::vector<ConjunctionRecord> conjunctions;     // the [conjunctions] pipeline's assessments
-  std::vector<ThrustArcCycle> arc_cycles;          // dacycle (issue #13 item 7): the DA planner's cycles
+  std::vector<ThrustArcCycle> arc_cycles;          // Issue #13 item 7: the DA planner's cycles
 };
 
 // The closest approach of two satellites over the run, on the metric sampling grid: the 3D

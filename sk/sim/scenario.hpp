@@ -185,12 +185,11 @@ struct ConjunctionSettings {
   double avoidance_pc_limit = 1e-6;             // Dani 2022's default
   double avoidance_max_acceleration = 6.7e-5;   // m/s², Dani 2022's GEO value
   double avoidance_isp = 0.0;                   // s; 0: the satellite's first thruster's
-  // screen3d (issue #17 item 4) — begin: fleet members screened against each other. A collocated
+  // Issue #17 item 4: fleet members screened against each other. A collocated
   // fleet sits inside the catalogue volume most of the time, so a pair is screened with its own
   // sphere of this radius (m; 0: not screened) and each approach inside it assessed by Hall's
   // 3D-Nc method (sk/conjunction/probability_hall3d) against pc_threshold (report only).
   double fleet_screening_distance = 0.0;
-  // screen3d — end
 };
 
 struct Scenario {

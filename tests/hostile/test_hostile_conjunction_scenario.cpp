@@ -86,7 +86,7 @@ TEST(HostileConjunctionScenario, BadValuesAreRefusedWithTheirKey) {
                  "conjunctions.catalogue", "catalogue = [3]", "");
 }
 
-// screen3d (issue #17 item 4): the fleet-pair screening distance, on examples/geo-fleet-2.toml with a
+// Issue #17 item 4: the fleet-pair screening distance, on examples/geo-fleet-2.toml with a
 // [conjunctions] section that screens the fleet only; exact messages.
 TEST(HostileConjunctionScenario, BadFleetScreeningDistancesAreRefusedWithTheirKey) {
   const std::string fleet = hostile::example_text("geo-fleet-2.toml");
