@@ -1,7 +1,5 @@
 #include "sk/campaign/report.hpp"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -11,7 +9,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "sk/campaign/store.hpp"
 #include "sk/campaign/summarize.hpp"
 #include "sk/io/atomic_file.hpp"
 #include "sk/io/report.hpp"
@@ -38,27 +35,10 @@ const std::map<std::string, std::pair<std::string, std::string>>& figure_labels(
 
 std::string number(double v) { return fmt::format("{:.6g}", v); }
 
-// Failed cases and their errors, from the cases table.
-std::vector<std::pair<std::int64_t, std::string>> failed_cases(const std::string& database) {
-  Store store(database, Store::Mode::read);
-  std::vector<std::pair<std::int64_t, std::string>> out;
-  sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(store.handle(), "SELECT case_index, error FROM cases WHERE status <> 'done' ORDER BY case_index",
-                         -1, &s, nullptr) != SQLITE_OK)
-    return out;
-  while (sqlite3_step(s) == SQLITE_ROW) {
-    const unsigned char* t = sqlite3_column_text(s, 1);
-    out.emplace_back(sqlite3_column_int64(s, 0), t ? reinterpret_cast<const char*>(t) : "");
-  }
-  sqlite3_finalize(s);
-  return out;
-}
-
 }  // namespace
 
 std::string campaign_report_html(const std::string& database, const std::string& plotly_js) {
   const CampaignStatistics st = summarize(database);
-  const auto failed = failed_cases(database);
   std::string intro = fmt::format(
       "<p>Campaign <b>{}</b>: {} cases, {} finished, {} failed (<code>{}</code>). One box per parameter case "
       "and satellite over its Monte Carlo runs, every run a point; the marginal groups (“all cases”) pool every "
@@ -118,9 +98,9 @@ std::string campaign_report_html(const std::string& database, const std::string&
                         io::html_escape(r.group), io::html_escape(r.satellite), r.figure, r.count, number(r.mean),
                         number(r.std_dev), number(r.min), number(r.median), number(r.p90), number(r.max));
   body += "</table>\n";
-  if (!failed.empty()) {
+  if (!st.failures.empty()) {
     body += "<h2>Failed cases</h2>\n<table class=\"summary\">\n";
-    for (const auto& [k, error] : failed)
+    for (const auto& [k, error] : st.failures)
       body += fmt::format("<tr><th>case {}</th><td style=\"text-align:left\">{}</td></tr>\n", k, io::html_escape(error));
     body += "</table>\n";
   }

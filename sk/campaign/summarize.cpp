@@ -82,6 +82,9 @@ CampaignStatistics summarize(const std::string& database) {
     out.finished += n;
     if (text(s, 0) != "done") out.failed += n;
   });
+  query("SELECT case_index, error FROM cases WHERE status <> 'done' ORDER BY case_index", [&](sqlite3_stmt* s) {
+    out.failures.emplace_back(static_cast<std::uint64_t>(sqlite3_column_int64(s, 0)), text(s, 1));
+  });
   // parameter case → its overrides
   std::map<std::int64_t, std::vector<std::pair<std::string, std::string>>> parameters;
   query("SELECT parameter_case, path, value FROM parameters ORDER BY parameter_case, rowid",

@@ -6,7 +6,9 @@
 // (Hyndman and Fan 1996, definition 7, as numpy.percentile's default).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sk::campaign {
@@ -24,6 +26,7 @@ struct CampaignStatistics {
   std::string name;
   std::uint64_t cases = 0, finished = 0, failed = 0;
   std::vector<FigureStatistics> rows;
+  std::vector<std::pair<std::uint64_t, std::string>> failures;  // failed case index and its error
 };
 
 // The figures summarised (satellite_summary columns).
